@@ -1,0 +1,15 @@
+format: jb-book
+root: intro
+parts:
+  - caption: Culp (1966), optimal coplanar orbit transfer
+    chapters:
+      - file: culp/index
+        sections:
+          - file: culp/01-introduction
+          - file: culp/02a-general-approach
+          - file: culp/02b-metric-body
+  - caption: Verification
+    chapters:
+      - file: verification
+      - file: errata
+      - file: bibliography

@@ -1,0 +1,213 @@
+"""Drawing primitives and deterministic figure files.
+
+Every report figure is written by :func:`save_figure` with fixed resolution, fixed
+metadata and matplotlib's bundled DejaVu fonts, so that the same code and the same pinned
+libraries give the same file, byte for byte on one machine and within a small pixel
+tolerance across machines. :data:`BOOK_STYLE` is the style every figure is drawn in.
+"""
+
+import io
+import os
+from pathlib import Path
+
+import matplotlib as mpl
+
+#: The rcParams every book figure uses (bundled fonts only, fixed sizes).
+BOOK_STYLE = {
+    "font.family": "DejaVu Sans",
+    "mathtext.fontset": "dejavusans",
+    "font.size": 10,
+    "axes.titlesize": 11,
+    "figure.figsize": (6.4, 4.8),
+    "figure.dpi": 100,
+    "savefig.dpi": 100,
+    "axes.grid": False,
+    "lines.linewidth": 1.5,
+}
+
+#: Resolution of every saved figure file, dots per inch.
+FIGURE_DPI = 100
+
+mpl.rcParams.update(BOOK_STYLE)
+
+
+def figure_dir():
+    """Directory the report figures are written to.
+
+    ``$HODOLIB_FIGURE_DIR`` if set, else ``book/_build/figures`` of the project (the
+    committed reference set is ``figures/``; ``make figures`` copies the build's set there).
+
+    Examples
+    --------
+    >>> import os
+    >>> os.environ["HODOLIB_FIGURE_DIR"] = "/tmp/figs"
+    >>> str(figure_dir())
+    '/tmp/figs'
+    """
+    env = os.environ.get("HODOLIB_FIGURE_DIR")
+    if env:
+        return Path(env)
+    return Path(__file__).resolve().parents[1] / "book" / "_build" / "figures"
+
+
+def figure_path(item_id):
+    """File name of a report figure from its catalogue id.
+
+    Examples
+    --------
+    >>> import os
+    >>> os.environ["HODOLIB_FIGURE_DIR"] = "/tmp/figs"
+    >>> figure_path("eades:fig:III.4a").as_posix()
+    '/tmp/figs/eades/fig-III.4a.png'
+    """
+    report, kind, number = item_id.split(":")
+    if kind != "fig":
+        raise ValueError(f"{item_id!r} is not a figure id (report:fig:number)")
+    return figure_dir() / report / f"fig-{number}.png"
+
+
+def save_figure(fig, path):
+    """Write ``fig`` as a deterministic PNG to ``path`` and return the bytes written.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt, tempfile, pathlib
+    >>> fig, ax = plt.subplots()
+    >>> _ = ax.plot([0, 1], [1, 0])
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "a.png"
+    >>> save_figure(fig, p) == save_figure(fig, p)
+    True
+    """
+    buf = io.BytesIO()
+    # No software/date metadata: the file depends on the drawing alone.
+    fig.savefig(buf, format="png", dpi=FIGURE_DPI, metadata={"Software": None})
+    png = buf.getvalue()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_bytes(png)
+    return png
+
+
+def draw_conic(ax, points, *, height=0.0, **style):
+    """Draw a curve of the orbital plane (a conic, an orbit arc) from its points.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes or mpl_toolkits.mplot3d.Axes3D
+        Target axes.
+    points : array_like, shape (n, 2) or (n, 3)
+        Points along the curve, e.g. positions from :func:`hodolib.conics.perifocal_state`.
+        Planar points on 3-D axes are drawn in the plane ``z = height`` (the physical
+        plane of the orbits at the default 0).
+    height : float
+        Height of planar points on 3-D axes.
+    **style
+        Passed to ``ax.plot``.
+
+    Returns
+    -------
+    matplotlib.lines.Line2D
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> t = np.linspace(0, 2 * np.pi, 50)
+    >>> ax = plt.figure().add_subplot(projection="3d")
+    >>> line = draw_conic(ax, np.stack([np.cos(t), np.sin(t)], axis=-1), color="k")
+    >>> float(line.get_data_3d()[2].max())
+    0.0
+    >>> plt.close("all")
+    """
+    import numpy as np
+
+    pts = np.asarray(points, dtype=float)
+    if pts.ndim != 2 or pts.shape[1] not in (2, 3):
+        raise ValueError(f"points must have shape (n, 2) or (n, 3); got shape {pts.shape}")
+    if getattr(ax, "name", "") == "3d":
+        z = pts[:, 2] if pts.shape[1] == 3 else np.full(len(pts), float(height))
+        (line,) = ax.plot(pts[:, 0], pts[:, 1], z, **style)
+    else:
+        (line,) = ax.plot(pts[:, 0], pts[:, 1], **style)
+    return line
+
+
+def draw_cone(ax, grid, **style):
+    """Draw a surface of the configuration space (a cone) sampled on a grid of points.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.Axes3D
+        Target axes.
+    grid : array_like, shape (m, n, 3)
+        Surface points, e.g. :func:`hodolib.configuration_space.associated_cone` on a mesh
+        of heights and azimuths.
+    **style
+        Passed to ``ax.plot_surface``; by default a translucent, unshaded surface with
+        no edges, so that curves and points behind it stay visible.
+
+    Returns
+    -------
+    mpl_toolkits.mplot3d.art3d.Poly3DCollection
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> s, psi = np.meshgrid(np.linspace(0, 1, 5), np.linspace(0, 2 * np.pi, 9))
+    >>> grid = np.stack([s * np.cos(psi), s * np.sin(psi), s], axis=-1)
+    >>> ax = plt.figure().add_subplot(projection="3d")
+    >>> draw_cone(ax, grid, color="C0").get_alpha()
+    0.2
+    >>> plt.close("all")
+    """
+    import numpy as np
+
+    g = np.asarray(grid, dtype=float)
+    if g.ndim != 3 or g.shape[2] != 3:
+        raise ValueError(f"grid must have shape (m, n, 3); got shape {g.shape}")
+    options = {"alpha": 0.2, "linewidth": 0, "shade": False, "antialiased": True}
+    options.update(style)
+    return ax.plot_surface(g[..., 0], g[..., 1], g[..., 2], **options)
+
+
+def equal_aspect_3d(ax, points):
+    """Give 3-D axes one scale on all three axes, fitted to ``points``.
+
+    In the configuration space angles carry meaning (the 45° cones); equal scales keep
+    them true on the page.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.Axes3D
+        Target axes.
+    points : array_like, shape (..., 3)
+        Points that must be in view.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> ax = plt.figure().add_subplot(projection="3d")
+    >>> equal_aspect_3d(ax, [[0, 0, 0], [2, 1, 1]])
+    >>> aspect = ax.get_box_aspect()
+    >>> [round(float(v / aspect[2]), 12) for v in aspect]
+    [2.0, 1.0, 1.0]
+    >>> plt.close("all")
+    """
+    import numpy as np
+
+    pts = np.asarray(points, dtype=float).reshape(-1, 3)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    span = np.where(hi > lo, hi - lo, 1.0)
+    ax.set_xlim(lo[0], lo[0] + span[0])
+    ax.set_ylim(lo[1], lo[1] + span[1])
+    ax.set_zlim(lo[2], lo[2] + span[2])
+    ax.set_box_aspect(tuple(span / span.max()))

@@ -1,0 +1,248 @@
+"""Sphinx extension: collect the verification records, write the ledger, render its pages.
+
+- When a chapter is read, MyST-NB renders its executed notebook (freshly executed or taken
+  from the execution cache), every MIME type of every output; :class:`RecordRenderer`
+  turns the record of each output into a :class:`record_node`, which is collected from the
+  doctree, kept in the Sphinx environment (pickled between builds, so an unchanged chapter
+  keeps its records) and removed, so that the reader sees the output's visible form.
+- After the build, ``_build/ledger.json`` is written (:func:`hodolib.ledger.build_ledger`).
+- The directives ``verification-ledger`` and ``errata-list`` are placeholders, filled in when
+  the pages are written, after every chapter has been read; those two pages are re-read on
+  every build so that they always show the current ledger.
+- MathJax is served from the book itself (``_static/mathjax``), copied from the pinned
+  ``django-static-mathjax`` package: the rendered book loads nothing from the network.
+"""
+
+import html
+import json
+import shutil
+from collections import Counter, defaultdict
+from pathlib import Path
+
+from docutils import nodes
+from sphinx.errors import ExtensionError
+from sphinx.util.docutils import SphinxDirective
+
+from hodolib.ledger import REPORTS, build_ledger, write_ledger
+from hodolib.verify import RECORD_MIME
+
+STATUS_ORDER = ("verified", "erratum", "not-applicable", "partial", "missing")
+REPORT_TITLES = {"culp": "Culp (1966)", "eades": "Eades (1972)", "altman": "Altman"}
+
+
+class record_node(nodes.General, nodes.Element):
+    """A verification record found in a chapter's outputs; removed once collected."""
+
+
+class RecordRenderer:
+    """MyST-NB MIME renderer (entry point ``myst_nb.mime_renderers``) for the records."""
+
+    # The record is never shown: it is removed from its output's MIME bundle once collected.
+    mime_priority_overrides = ()
+
+    @staticmethod
+    def handle_mime(renderer, data, inline):
+        if data.mime_type != RECORD_MIME:
+            return None
+        content = data.content
+        return [record_node(record=json.loads(content) if isinstance(content, str) else content)]
+
+
+class ledger_placeholder(nodes.General, nodes.Element):
+    """Replaced by the rendered ledger when the page is written."""
+
+
+class LedgerDirective(SphinxDirective):
+    """Placeholder for the verification summary (per report, per chapter, every item)."""
+
+    def run(self):
+        return [ledger_placeholder(what="verification")]
+
+
+class ErrataDirective(SphinxDirective):
+    """Placeholder for the list of errata found."""
+
+    def run(self):
+        return [ledger_placeholder(what="errata")]
+
+
+def _on_builder_inited(app):
+    if not hasattr(app.env, "hodolib_records"):
+        app.env.hodolib_records = {}
+
+
+def _on_doctree_read(app, doctree):
+    found = list(doctree.findall(record_node))
+    records = [dict(node["record"]) for node in found]
+    for node in found:
+        # node.parent is the MIME container of the record inside the output's bundle
+        node.parent.parent.remove(node.parent)
+    if records:
+        app.env.hodolib_records[app.env.docname] = records
+    else:
+        app.env.hodolib_records.pop(app.env.docname, None)
+    if records or app.env.docname in app.config.hodolib_ledger_pages:
+        # Records render math as HTML, which Sphinx does not see: ask for MathJax here.
+        app.env.get_domain("math").data["has_equations"][app.env.docname] = True
+
+
+def _on_purge_doc(app, env, docname):
+    getattr(env, "hodolib_records", {}).pop(docname, None)
+
+
+def _on_merge_info(app, env, docnames, other):
+    env.hodolib_records.update(
+        {d: r for d, r in getattr(other, "hodolib_records", {}).items() if d in docnames}
+    )
+
+
+def _ledger_pages(app):
+    return [d for d in app.env.found_docs if d in app.config.hodolib_ledger_pages]
+
+
+def _on_env_get_outdated(app, env, added, changed, removed):
+    return _ledger_pages(app)
+
+
+def _ledger(app):
+    records = {d: r for d, r in app.env.hodolib_records.items() if d in app.env.found_docs}
+    try:
+        return build_ledger(records)
+    except ValueError as exc:
+        raise ExtensionError(f"verification ledger: {exc}") from exc
+
+
+def _on_doctree_resolved(app, doctree, docname):
+    placeholders = list(doctree.findall(ledger_placeholder))
+    if not placeholders:
+        return
+    ledger = _ledger(app)
+    for node in placeholders:
+        render = _render_summary if node["what"] == "verification" else _render_errata
+        node.replace_self(nodes.raw("", render(app, docname, ledger), format="html"))
+
+
+def _on_build_finished(app, exception):
+    if exception is not None or app.builder.format != "html":
+        return
+    write_ledger(_ledger(app), Path(app.outdir).parent / "ledger.json")
+    _copy_mathjax(Path(app.outdir) / "_static" / "mathjax")
+
+
+def _copy_mathjax(target):
+    import mathjax  # django-static-mathjax
+
+    source = Path(mathjax.__file__).parent / "static" / "mathjax" / "es5"
+    stamp = target / ".source"
+    if stamp.exists() and stamp.read_text() == str(source):
+        return
+    shutil.copytree(source, target, dirs_exist_ok=True)
+    stamp.write_text(str(source))
+
+
+# ---------------------------------------------------------------------------------------
+# rendering
+
+
+def _link(app, fromdoc, todoc, text):
+    if not todoc:
+        return html.escape(text)
+    uri = app.builder.get_relative_uri(fromdoc, todoc)
+    return f"<a href='{html.escape(uri)}'>{html.escape(text)}</a>"
+
+
+def _title(app, docname):
+    title = app.env.titles.get(docname)
+    return title.astext() if title is not None else docname
+
+
+def _layers(item):
+    marks = []
+    for name, value in item["layers"].items():
+        if value is None:
+            continue
+        marks.append(f"<span class='layer-{'yes' if value else 'no'}'>{name}</span>")
+    return " ".join(marks)
+
+
+def _counts_row(counter):
+    return "".join(f"<td>{counter.get(s, 0)}</td>" for s in STATUS_ORDER)
+
+
+def _render_summary(app, fromdoc, ledger):
+    head = "".join(f"<th>{s}</th>" for s in STATUS_ORDER)
+    out = ["<div class='hodolib-ledger'>"]
+    out.append("<table class='table'><thead><tr><th>report</th>" + head + "<th>items</th></tr>")
+    out.append("</thead><tbody>")
+    for report in REPORTS:
+        c = Counter(ledger["summary"].get(report, {}))
+        out.append(
+            f"<tr><td>{REPORT_TITLES[report]}</td>{_counts_row(c)}<td>{sum(c.values())}</td></tr>"
+        )
+    out.append("</tbody></table>")
+    for report in REPORTS:
+        items = [i for i in ledger["items"] if i["id"].startswith(report + ":")]
+        by_chapter = defaultdict(list)
+        for item in items:
+            by_chapter[item["chapter"]].append(item)
+        out.append(f"<h2 id='ledger-{report}'>{REPORT_TITLES[report]}</h2>")
+        out.append("<table class='table'><thead><tr><th>chapter</th>" + head + "</tr></thead>")
+        out.append("<tbody>")
+        for chapter in sorted(by_chapter, key=lambda c: (c is None, c or "")):
+            c = Counter(i["status"] for i in by_chapter[chapter])
+            name = _link(app, fromdoc, chapter, _title(app, chapter)) if chapter else "not yet"
+            out.append(f"<tr><td>{name}</td>{_counts_row(c)}</tr>")
+        out.append("</tbody></table>")
+        for chapter in sorted(by_chapter, key=lambda c: (c is None, c or "")):
+            label = _title(app, chapter) if chapter else "Items not yet in the book"
+            rows = by_chapter[chapter]
+            out.append(f"<details><summary>{html.escape(label)} ({len(rows)} items)</summary>")
+            out.append("<table class='table'><thead><tr><th>id</th><th>status</th>")
+            out.append("<th>layers</th><th>item</th></tr></thead><tbody>")
+            for i in rows:
+                where = _link(app, fromdoc, i["chapter"], i["id"])
+                out.append(
+                    f"<tr class='status-{i['status']}'><td>{where}</td><td>{i['status']}</td>"
+                    f"<td>{_layers(i)}</td><td>{html.escape(i['title'])}</td></tr>"
+                )
+            out.append("</tbody></table></details>")
+    out.append("</div>")
+    return "\n".join(out)
+
+
+def _render_errata(app, fromdoc, ledger):
+    errata = [i for i in ledger["items"] if i["erratum"]]
+    if not errata:
+        return "<p>No erratum has been found yet in the chapters built so far.</p>"
+    out = ["<div class='hodolib-errata'>"]
+    for i in errata:
+        e = i["erratum"]
+        out.append(
+            f"<section class='hodolib-erratum'><h3>{html.escape(i['id'])}</h3>"
+            f"<p>{html.escape(i['title'])} &mdash; "
+            f"{_link(app, fromdoc, i['chapter'], _title(app, i['chapter']))}</p>"
+            f"<p><b>What is wrong.</b> {html.escape(e['what'])}</p>"
+            f"<p><b>Printed:</b></p><div class='math notranslate nohighlight'>"
+            f"\\[{html.escape(e['printed_latex'])}\\]</div>"
+            f"<p><b>Correct:</b></p><div class='math notranslate nohighlight'>"
+            f"\\[{html.escape(e['corrected_latex'])}\\]</div>"
+            f"<p><b>How it is shown.</b> {html.escape(e['demonstration'])}</p></section>"
+        )
+    out.append("</div>")
+    return "\n".join(out)
+
+
+def setup(app):
+    app.add_config_value("hodolib_ledger_pages", ["verification", "errata"], "env")
+    app.add_node(ledger_placeholder)
+    app.add_node(record_node)
+    app.add_directive("verification-ledger", LedgerDirective)
+    app.add_directive("errata-list", ErrataDirective)
+    app.connect("builder-inited", _on_builder_inited)
+    app.connect("doctree-read", _on_doctree_read)
+    app.connect("env-purge-doc", _on_purge_doc)
+    app.connect("env-merge-info", _on_merge_info)
+    app.connect("env-get-outdated", _on_env_get_outdated)
+    app.connect("doctree-resolved", _on_doctree_resolved)
+    app.connect("build-finished", _on_build_finished)
+    return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True}

@@ -1,0 +1,110 @@
+"""Input checking shared by every module.
+
+Each function converts its argument to a float array and raises :class:`ValueError`
+naming the argument, the offending value and the valid range, so that a bad input is
+reported at the public function that received it, not deep inside numpy.
+"""
+
+import numpy as np
+
+
+def _first_bad(x, bad):
+    """Return the first offending entry of ``x`` where the mask ``bad`` holds, as a float."""
+    return float(np.asarray(x)[bad].ravel()[0])
+
+
+def finite(name, x):
+    """Return ``x`` as a float array, raising if any entry is NaN or infinite.
+
+    Examples
+    --------
+    >>> finite("r", [1.0, 2.0])
+    array([1., 2.])
+    >>> finite("r", [1.0, float("nan")])
+    Traceback (most recent call last):
+    ...
+    ValueError: r must be finite; got nan
+    """
+    try:
+        arr = np.asarray(x, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(
+            f"{name} must be a real number or array of real numbers; got {x!r}"
+        ) from exc
+    bad = ~np.isfinite(arr)
+    if bad.any():
+        raise ValueError(f"{name} must be finite; got {_first_bad(arr, bad)!r}")
+    return arr
+
+
+def in_range(name, x, low=-np.inf, high=np.inf, *, low_open=False, high_open=False):
+    """Return ``x`` as a finite float array, raising if any entry leaves the interval.
+
+    Parameters
+    ----------
+    name : str
+        Name of the argument, used in the message.
+    x : array_like
+        Values to check.
+    low, high : float
+        Interval ends.
+    low_open, high_open : bool
+        Whether the corresponding end is excluded.
+
+    Examples
+    --------
+    >>> in_range("e", 0.5, 0.0, 1.0, high_open=True)
+    array(0.5)
+    >>> in_range("e", 1.0, 0.0, 1.0, high_open=True)
+    Traceback (most recent call last):
+    ...
+    ValueError: e must lie in [0, 1); got 1.0
+    """
+    arr = finite(name, x)
+    bad = (arr <= low if low_open else arr < low) | (arr >= high if high_open else arr > high)
+    if bad.any():
+        lo = "(" if low_open else "["
+        hi = ")" if high_open else "]"
+        rng = f"{lo}{_fmt(low)}, {_fmt(high)}{hi}"
+        raise ValueError(f"{name} must lie in {rng}; got {_first_bad(arr, bad)!r}")
+    return arr
+
+
+def positive(name, x):
+    """Return ``x`` as a finite float array, raising unless every entry is > 0.
+
+    Examples
+    --------
+    >>> positive("mu", 398600.4418)
+    array(398600.4418)
+    >>> positive("mu", -1)
+    Traceback (most recent call last):
+    ...
+    ValueError: mu must lie in (0, inf]; got -1.0
+    """
+    return in_range(name, x, 0.0, np.inf, low_open=True)
+
+
+def vectors(name, x, dims=(2, 3)):
+    """Return ``x`` as a finite float array whose last axis has a length in ``dims``.
+
+    Examples
+    --------
+    >>> vectors("r", [[1.0, 0.0, 0.0]]).shape
+    (1, 3)
+    >>> vectors("r", [1.0, 0.0, 0.0, 0.0])
+    Traceback (most recent call last):
+    ...
+    ValueError: r must have shape (..., 2) or (..., 3); got shape (4,)
+    """
+    arr = finite(name, x)
+    if arr.ndim == 0 or arr.shape[-1] not in dims:
+        want = " or ".join(f"(..., {d})" for d in dims)
+        raise ValueError(f"{name} must have shape {want}; got shape {arr.shape}")
+    return arr
+
+
+def _fmt(v):
+    if np.isinf(v):
+        return "inf" if v > 0 else "-inf"
+    return f"{v:g}"

@@ -1,0 +1,499 @@
+"""The three-layer verification records that the book's chapters leave behind.
+
+Every catalogue item of a report (an equation, a figure, a table, a worked example, the
+claims of a section) is verified in up to three layers (see the book's introduction):
+
+1. **transcribed** -- the equation as the report prints it, typed into sympy
+   (:func:`transcribe`);
+2. **derived** -- the same result obtained in sympy from what came before and proven
+   equal (:func:`derive`), or, when they are not equal, an erratum with the corrected form
+   (:func:`erratum`);
+3. **checked** -- compared with an independent numerical computation (:func:`check`), or,
+   for a claim in the prose, tested (:func:`claim`).
+
+Figures are recorded by :func:`figure`, items with nothing to verify by
+:func:`not_applicable`.
+
+Every function raises :class:`VerificationError` when its check fails, so a chapter that
+executes without error has passed all of its checks. Every function also leaves a
+*record*: a dictionary carrying the catalogue id, displayed in the cell's output under the
+MIME type :data:`RECORD_MIME` beside a readable rendering. Because the records live in the
+executed notebooks, they survive cached builds; :mod:`hodolib.ledger` collects them into the
+ledger. Outside a notebook the records are kept in :data:`RECORDS` only.
+"""
+
+import base64
+import html
+import random
+
+import numpy as np
+import sympy as sp
+
+from hodolib.ledger import catalogue_item
+
+RECORD_MIME = "application/vnd.hodolib.record+json"
+
+#: Records made in this process, in order (the notebook outputs are the durable copy).
+RECORDS = []
+
+
+class VerificationError(AssertionError):
+    """A verification layer failed: the report, the derivation or the check disagree."""
+
+
+# --------------------------------------------------------------------------------------
+# layer 1: transcription
+
+
+def transcribe(item_id, expr, *, definition=False, note=None):
+    """Record an equation as the report prints it and display it with the report's number.
+
+    Parameters
+    ----------
+    item_id : str
+        Catalogue id, e.g. ``"culp:eq:4"``.
+    expr : sympy expression, sympy.Eq, or list/tuple of them
+        The printed equation (OCR repaired, nothing else changed).
+    definition : bool
+        The item is a definition: layers 1 and 3 make it verified, with no derivation.
+    note : str, optional
+        What was repaired in the OCR text, if anything.
+
+    Returns
+    -------
+    expr
+        The argument, unchanged, so that a chapter can write ``eq4 = transcribe(...)``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> v, mu, r, ell = sp.symbols("v mu r ell", positive=True)
+    >>> eq4 = transcribe("culp:eq:4", sp.Eq(v**2, 2*mu*(1/r - 1/ell)))
+    >>> RECORDS[-1]["layer"], RECORDS[-1]["id"]
+    ('transcribed', 'culp:eq:4')
+    """
+    item = catalogue_item(item_id)
+    parts = _as_list(expr)
+    for part in parts:
+        if not isinstance(part, (sp.Basic, sp.Eq)):
+            raise VerificationError(
+                f"{item_id}: transcribe needs sympy expressions or equations; got {type(part)}"
+            )
+    latex = _latex_block(parts, tag=_tag(item))
+    record = {
+        "id": item_id,
+        "layer": "transcribed",
+        "definition": bool(definition),
+        "latex": latex,
+        "note": note,
+    }
+    caption = f"Transcribed from the report{' (a definition)' if definition else ''}"
+    if note:
+        caption += f"; {note}"
+    _emit(record, html_body=_math_html(latex, caption))
+    return expr
+
+
+# --------------------------------------------------------------------------------------
+# layer 2: derivation
+
+
+def derive(item_id, derived, printed, *, how, subs=None):
+    """Prove that a result derived in sympy equals the printed one.
+
+    Parameters
+    ----------
+    item_id : str
+        Catalogue id.
+    derived, printed : sympy expression, sympy.Eq, or equal-length lists of them
+        For equations the two sides are compared separately.
+    how : str
+        One-line account of the derivation.
+    subs : dict, optional
+        Substitutions applied to both before the comparison (relations derived earlier).
+
+    Raises
+    ------
+    VerificationError
+        If sympy cannot prove the two equal.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> v, mu, r, ell = sp.symbols("v mu r ell", positive=True)
+    >>> derive("culp:eq:5", r / (1 - v**2*r/(2*mu)), 2*mu*r/(2*mu - v**2*r),
+    ...        how="solve (4) for ell")
+    >>> derive("culp:eq:5", r, 2*r, how="wrong")
+    Traceback (most recent call last):
+    ...
+    hodolib.verify.VerificationError: culp:eq:5: could not prove derived == printed; ...
+    """
+    catalogue_item(item_id)
+    pairs = _pairs(item_id, derived, printed, subs)
+    for k, (d, p) in enumerate(pairs):
+        if not _proven_equal(d, p):
+            raise VerificationError(
+                f"{item_id}: could not prove derived == printed; part {k}: "
+                f"derived - printed = {sp.simplify(d - p)}"
+            )
+    record = {
+        "id": item_id,
+        "layer": "derived",
+        "how": how,
+        "derived_latex": _latex_block([d for d, _ in pairs]),
+    }
+    _emit(record, html_body=_badge("derived", item_id, f"proved equal to the printed form: {how}"))
+
+
+def erratum(item_id, *, printed, corrected, derived, what, demonstration, subs=None):
+    """Record that the printed form is wrong: prove the derivation gives the corrected form.
+
+    The record is made only if sympy proves ``derived == corrected`` and the printed form
+    differs from the derived one both symbolically and at a numerical witness point.
+
+    Parameters
+    ----------
+    item_id : str
+        Catalogue id.
+    printed, corrected, derived : sympy expression, sympy.Eq, or lists of them
+        What the report prints, the corrected form, and the independent derivation.
+    what : str
+        What is wrong, in words.
+    demonstration : str
+        How the error is shown (typically a numerical check that decides between them).
+    subs : dict, optional
+        Substitutions applied before the comparisons.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x = sp.symbols("x", positive=True)
+    >>> erratum("culp:eq:5", printed=2*x, corrected=x + x, derived=2*x,
+    ...         what="none", demonstration="none")
+    Traceback (most recent call last):
+    ...
+    hodolib.verify.VerificationError: culp:eq:5: the printed form equals the derived one; ...
+    """
+    catalogue_item(item_id)
+    for k, (d, c) in enumerate(_pairs(item_id, derived, corrected, subs)):
+        if not _proven_equal(d, c):
+            raise VerificationError(
+                f"{item_id}: the corrected form is not what the derivation gives; part {k}: "
+                f"derived - corrected = {sp.simplify(d - c)}"
+            )
+    differing = [
+        (d, p) for d, p in _pairs(item_id, derived, printed, subs) if not _proven_equal(d, p)
+    ]
+    if not differing:
+        raise VerificationError(
+            f"{item_id}: the printed form equals the derived one; there is no erratum"
+        )
+    witness = None
+    for d, p in differing:
+        witness = _numeric_witness(d, p)
+        if witness is not None:
+            break
+    if witness is None:
+        raise VerificationError(
+            f"{item_id}: sympy could not prove the printed form equal to the derived one, but no "
+            "numerical point tells them apart: prove the equality instead of recording an erratum"
+        )
+    record = {
+        "id": item_id,
+        "layer": "erratum",
+        "printed_latex": _latex_block(_as_list(printed)),
+        "corrected_latex": _latex_block(_as_list(corrected)),
+        "what": what,
+        "demonstration": demonstration,
+        "witness": witness,
+    }
+    body = (
+        f"<div class='hodolib-erratum'><p><b>Erratum</b> <code>{html.escape(item_id)}</code>: "
+        f"{html.escape(what)}</p>"
+        f"<p>Printed:</p><div class='math notranslate nohighlight'>"
+        f"\\[{html.escape(record['printed_latex'])}\\]</div>"
+        f"<p>Corrected (proved equal to the derivation):</p>"
+        f"<div class='math notranslate nohighlight'>"
+        f"\\[{html.escape(record['corrected_latex'])}\\]</div>"
+        f"<p>{html.escape(demonstration)}</p></div>"
+    )
+    _emit(record, html_body=body)
+
+
+# --------------------------------------------------------------------------------------
+# layer 3: checks against physics
+
+
+def check(item_id, computed, reference, *, rtol=0.0, atol=0.0, against, parameters=None):
+    """Compare a closed form with an independent computation, elementwise.
+
+    Passes when every ``|computed - reference| <= atol + rtol * |reference|``.
+
+    Parameters
+    ----------
+    item_id : str
+        Catalogue id.
+    computed, reference : array_like
+        Same shape, finite.
+    rtol, atol : float
+        Tolerances; at least one must be positive unless the values are exact integers.
+    against : str
+        What the independent computation is.
+    parameters : str, optional
+        The parameter sets used.
+
+    Examples
+    --------
+    >>> check("culp:eq:4", [1.0, 2.0], [1.0, 2.0 + 1e-12], rtol=1e-10,
+    ...       against="an example")
+    >>> check("culp:eq:4", [1.0], [1.1], rtol=1e-3, against="an example")
+    Traceback (most recent call last):
+    ...
+    hodolib.verify.VerificationError: culp:eq:4: check against an example failed: ...
+    """
+    catalogue_item(item_id)
+    c = np.asarray(computed, dtype=float)
+    r = np.asarray(reference, dtype=float)
+    if c.shape != r.shape:
+        raise VerificationError(f"{item_id}: shapes differ: {c.shape} vs {r.shape}")
+    if c.size == 0:
+        raise VerificationError(f"{item_id}: nothing to compare (empty arrays)")
+    if not (np.isfinite(c).all() and np.isfinite(r).all()):
+        raise VerificationError(f"{item_id}: non-finite values in the comparison")
+    if rtol < 0 or atol < 0:
+        raise VerificationError(f"{item_id}: tolerances must be >= 0; got {rtol}, {atol}")
+    err = np.abs(c - r)
+    rel = err / np.maximum(np.abs(r), np.finfo(float).tiny)
+    bad = err > atol + rtol * np.abs(r)
+    if bad.any():
+        k = int(np.flatnonzero(bad.ravel())[0])
+        raise VerificationError(
+            f"{item_id}: check against {against} failed: {int(bad.sum())} of {c.size} values "
+            f"out of tolerance (rtol={rtol:g}, atol={atol:g}); first at index {k}: "
+            f"computed {c.ravel()[k]!r}, reference {r.ravel()[k]!r}"
+        )
+    record = {
+        "id": item_id,
+        "layer": "checked",
+        "against": against,
+        "parameters": parameters,
+        "n": int(c.size),
+        "max_abs_error": float(err.max()),
+        "max_rel_error": float(rel.max()),
+        "rtol": float(rtol),
+        "atol": float(atol),
+    }
+    summary = (
+        f"checked against {against}: {c.size} values, max |error| {err.max():.2e}, "
+        f"max relative error {rel.max():.2e} (rtol {rtol:g}, atol {atol:g})"
+    )
+    if parameters:
+        summary += f"; {parameters}"
+    _emit(record, html_body=_badge("checked", item_id, summary))
+
+
+def claim(item_id, holds, *, statement, how):
+    """Test a claim made in the report's prose; every entry of ``holds`` must be true.
+
+    Examples
+    --------
+    >>> claim("culp:sec:I.c", [True, True], statement="a claim", how="an example")
+    >>> claim("culp:sec:I.c", [True, False], statement="a claim", how="an example")
+    Traceback (most recent call last):
+    ...
+    hodolib.verify.VerificationError: culp:sec:I.c: claim fails in 1 of 2 cases: a claim
+    """
+    catalogue_item(item_id)
+    h = np.asarray(holds)
+    if h.dtype != bool:
+        raise VerificationError(f"{item_id}: claim needs booleans; got dtype {h.dtype}")
+    if h.size == 0:
+        raise VerificationError(f"{item_id}: claim tested on no cases")
+    if not h.all():
+        raise VerificationError(
+            f"{item_id}: claim fails in {int((~h).sum())} of {h.size} cases: {statement}"
+        )
+    record = {
+        "id": item_id,
+        "layer": "checked",
+        "claim": statement,
+        "against": how,
+        "n": int(h.size),
+    }
+    _emit(record, html_body=_badge("checked", item_id, f"{statement} ({how}; {h.size} cases)"))
+
+
+# --------------------------------------------------------------------------------------
+# figures and items with nothing to verify
+
+
+def figure(item_id, fig, *, parameters):
+    """Save a regenerated report figure deterministically, display it once and close it.
+
+    The file is ``<figure dir>/<report>/fig-<number>.png``; see
+    :func:`hodolib.plotting.figure_dir`.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt, tempfile, os
+    >>> os.environ["HODOLIB_FIGURE_DIR"] = tempfile.mkdtemp()
+    >>> fig, ax = plt.subplots()
+    >>> _ = ax.plot([0, 1], [0, 1])
+    >>> figure("culp:fig:1", fig, parameters="a line")
+    >>> os.path.exists(os.path.join(os.environ["HODOLIB_FIGURE_DIR"], "culp", "fig-1.png"))
+    True
+    """
+    from hodolib.plotting import figure_path, save_figure
+
+    item = catalogue_item(item_id)
+    if item["kind"] != "fig":
+        raise VerificationError(f"{item_id} is a {item['kind']}, not a figure")
+    path = figure_path(item_id)
+    png = save_figure(fig, path)
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+    record = {
+        "id": item_id,
+        "layer": "figure",
+        "parameters": parameters,
+        "file": f"{item_id.split(':')[0]}/{path.name}",
+    }
+    _emit(
+        record,
+        bundle={"image/png": base64.b64encode(png).decode("ascii")},
+        text=f"Figure {item['number']} ({item_id}), {parameters}",
+    )
+
+
+def not_applicable(item_id, reason):
+    """Record that an item has nothing to verify, with the reason.
+
+    Examples
+    --------
+    >>> not_applicable("culp:sec:II", "a heading whose content is in II.a-g")
+    >>> not_applicable("culp:sec:II", "")
+    Traceback (most recent call last):
+    ...
+    hodolib.verify.VerificationError: culp:sec:II: a reason is required
+    """
+    catalogue_item(item_id)
+    if not reason or not reason.strip():
+        raise VerificationError(f"{item_id}: a reason is required")
+    record = {"id": item_id, "layer": "not-applicable", "reason": reason}
+    _emit(record, html_body=_badge("not applicable", item_id, reason))
+
+
+# --------------------------------------------------------------------------------------
+# helpers
+
+
+def _as_list(x):
+    return list(x) if isinstance(x, (list, tuple)) else [x]
+
+
+def _tag(item):
+    # "19-xi" and "19-eta" are the two lines the report labels (19)
+    return item["number"].split("-")[0] if item["kind"] == "eq" else None
+
+
+def _latex_block(parts, tag=None):
+    body = r" \\ ".join(sp.latex(p) for p in parts)
+    if len(parts) > 1:
+        body = r"\begin{gathered}" + body + r"\end{gathered}"
+    if tag:
+        body += rf" \tag{{{tag}}}"
+    return body
+
+
+def _math_html(latex, caption):
+    return (
+        f"<div class='hodolib-record'><p class='hodolib-caption'>{html.escape(caption)}</p>"
+        f"<div class='math notranslate nohighlight'>\\[{html.escape(latex)}\\]</div></div>"
+    )
+
+
+def _badge(layer, item_id, text):
+    return (
+        f"<p class='hodolib-record hodolib-{layer.replace(' ', '-')}'>&#10004; "
+        f"<b>{html.escape(layer)}</b> <code>{html.escape(item_id)}</code>: "
+        f"{html.escape(text)}</p>"
+    )
+
+
+def _emit(record, *, html_body=None, bundle=None, text=None):
+    RECORDS.append(record)
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - IPython comes with the book's kernel
+        return
+    if get_ipython() is None:
+        return
+    from IPython.display import display
+
+    # One output: what the reader sees, and the record, which the book's build collects
+    # from the rendered page and then removes (see hodolib.sphinxext).
+    data = dict(bundle or {})
+    if html_body is not None:
+        data["text/html"] = html_body
+    data["text/plain"] = text or f"{record['layer']}: {record['id']}"
+    data[RECORD_MIME] = record
+    display(data, raw=True)
+
+
+def _pairs(item_id, a, b, subs):
+    la, lb = _as_list(a), _as_list(b)
+    if len(la) != len(lb):
+        raise VerificationError(f"{item_id}: {len(la)} derived parts but {len(lb)} printed")
+    out = []
+    for x, y in zip(la, lb, strict=True):
+        if isinstance(x, sp.Eq) != isinstance(y, sp.Eq):
+            raise VerificationError(f"{item_id}: compare an equation with an equation")
+        if isinstance(x, sp.Eq):
+            out += [(x.lhs, y.lhs), (x.rhs, y.rhs)]
+        else:
+            out.append((x, y))
+    if subs:
+        out = [(sp.sympify(x).subs(subs), sp.sympify(y).subs(subs)) for x, y in out]
+    return [(sp.sympify(x), sp.sympify(y)) for x, y in out]
+
+
+def _proven_equal(a, b):
+    """True if sympy proves a == b (a proof, never a numerical test)."""
+    diff = a - b
+    if diff == 0:
+        return True
+    attempts = (
+        sp.simplify,
+        lambda x: sp.simplify(sp.factor(sp.together(sp.expand(x)))),
+        lambda x: sp.simplify(sp.trigsimp(sp.expand_trig(x))),
+        lambda x: sp.simplify(sp.radsimp(sp.together(x))),
+    )
+    for attempt in attempts:
+        if attempt(diff) == 0:
+            return True
+    if b != 0 and sp.simplify(a / b - 1) == 0:
+        return True
+    return False
+
+
+def _numeric_witness(a, b, tries=40):
+    """A point where a and b differ numerically, or None."""
+    symbols = sorted((a - b).free_symbols, key=str)
+    f = sp.lambdify(symbols, [a, b], modules="numpy")
+    rng = random.Random(20261213)
+    for _ in range(tries):
+        point = [rng.uniform(0.1, 0.9) for _ in symbols]
+        with np.errstate(all="ignore"):
+            va, vb = (complex(v) for v in f(*[complex(p) for p in point]))
+        if not (np.isfinite(va) and np.isfinite(vb)):
+            continue
+        if abs(va - vb) > 1e-6 * (abs(va) + abs(vb) + 1e-300):
+            return {
+                "point": {str(s): p for s, p in zip(symbols, point, strict=True)},
+                "derived": str(va),
+                "printed": str(vb),
+            }
+    return None

@@ -1,0 +1,18 @@
+"""Shared paths and fixtures for the test suite."""
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+BUILD = ROOT / "book" / "_build"
+HTML = BUILD / "html"
+LEDGER = BUILD / "ledger.json"
+
+
+@pytest.fixture(scope="session")
+def built_book():
+    """The book built by `make book`; the built-book tests need it."""
+    if not (HTML / "index.html").exists() or not LEDGER.exists():
+        pytest.fail("the book is not built: run `make book` first (make test does)")
+    return HTML

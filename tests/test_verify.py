@@ -1,0 +1,102 @@
+"""The verification API: every layer raises when it fails and records when it passes."""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from hodolib import verify as V
+
+x, y = sp.symbols("x y", positive=True)
+
+
+def last():
+    return V.RECORDS[-1]
+
+
+def test_unknown_id_is_an_error():
+    with pytest.raises(KeyError, match="unknown catalogue id 'culp:eq:0'"):
+        V.transcribe("culp:eq:0", x)
+
+
+def test_transcribe_records_the_report_number():
+    V.transcribe("culp:eq:19-xi", sp.Eq(y, x**2))
+    assert last()["layer"] == "transcribed"
+    assert last()["latex"].endswith(r"\tag{19}")
+
+
+def test_transcribe_rejects_non_sympy():
+    with pytest.raises(V.VerificationError, match="sympy"):
+        V.transcribe("culp:eq:4", "v**2 = 2 mu / r")
+
+
+def test_derive_proves_equal_forms_including_radicals():
+    V.derive("culp:eq:17", sp.sqrt(x**2 * y), x * sp.sqrt(y), how="positive symbols")
+    assert last()["layer"] == "derived"
+
+
+def test_derive_compares_both_sides_of_equations():
+    with pytest.raises(V.VerificationError, match="part 0"):
+        V.derive("culp:eq:4", sp.Eq(x, y), sp.Eq(2 * x, y), how="lhs differs")
+
+
+def test_derive_uses_substitutions_on_both_forms():
+    V.derive("culp:eq:7", x * y, x**2, how="with y = x", subs={y: x})
+    with pytest.raises(V.VerificationError):
+        V.derive("culp:eq:7", x * y, x**2, how="without the relation")
+
+
+def test_erratum_needs_a_real_difference_and_a_correct_correction():
+    with pytest.raises(V.VerificationError, match="no erratum"):
+        V.erratum("culp:eq:11", printed=x, corrected=x, derived=x, what="-", demonstration="-")
+    with pytest.raises(V.VerificationError, match="corrected form is not"):
+        V.erratum(
+            "culp:eq:11", printed=x, corrected=2 * x, derived=3 * x, what="-", demonstration="-"
+        )
+    V.erratum(
+        "culp:eq:11",
+        printed=x / y,
+        corrected=x * y,
+        derived=y * x,
+        what="inverted y",
+        demonstration="numbers",
+    )
+    assert last()["layer"] == "erratum"
+    assert last()["witness"] is not None
+
+
+def test_check_tolerances_are_enforced():
+    V.check("culp:eq:6", [1.0, 2.0], [1.0 + 1e-10, 2.0], rtol=1e-9, against="reference")
+    assert last()["max_abs_error"] == pytest.approx(1e-10, rel=1e-3)
+    with pytest.raises(V.VerificationError, match="1 of 2 values out of tolerance"):
+        V.check("culp:eq:6", [1.0, 2.0], [1.0 + 1e-8, 2.0], rtol=1e-9, against="reference")
+
+
+def test_check_refuses_what_cannot_be_compared():
+    with pytest.raises(V.VerificationError, match="shapes differ"):
+        V.check("culp:eq:6", [1.0, 2.0], [1.0], rtol=1e-9, against="reference")
+    with pytest.raises(V.VerificationError, match="non-finite"):
+        V.check("culp:eq:6", [np.nan], [1.0], rtol=1e-9, against="reference")
+    with pytest.raises(V.VerificationError, match="empty"):
+        V.check("culp:eq:6", [], [], rtol=1e-9, against="reference")
+
+
+def test_claim_needs_booleans_all_true():
+    V.claim("culp:sec:I.c", np.array([True, True]), statement="s", how="h")
+    with pytest.raises(V.VerificationError, match="1 of 3 cases"):
+        V.claim("culp:sec:I.c", [True, False, True], statement="s", how="h")
+    with pytest.raises(V.VerificationError, match="booleans"):
+        V.claim("culp:sec:I.c", [1.0], statement="s", how="h")
+
+
+def test_figure_only_for_figure_items(tmp_path, monkeypatch):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    monkeypatch.setenv("HODOLIB_FIGURE_DIR", str(tmp_path))
+    fig, _ = plt.subplots()
+    with pytest.raises(V.VerificationError, match="not a figure"):
+        V.figure("culp:eq:4", fig, parameters="-")
+    V.figure("culp:fig:2", fig, parameters="-")
+    assert (tmp_path / "culp" / "fig-2.png").stat().st_size > 0

@@ -47,6 +47,8 @@ sphinx:
       - sphinx_book_theme
       - sphinxcontrib.bibtex
       - hodolib.sphinxext
+      - sphinx.ext.autodoc
+      - sphinx.ext.napoleon
     html_theme_options:
       search_bar_text: "Search this book..."
       home_page_in_toc: true
@@ -62,5 +64,16 @@ sphinx:
     html_static_path: [_static]
     html_css_files: [hodolib.css]
     html_show_sourcelink: false
+    # The library reference (book/api.md) from the numpydoc docstrings.
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    napoleon_use_ivar: true
+    autodoc_member_order: bysource
+    # Types from numpy and scipy are not linked (no network for intersphinx).
+    nitpick_ignore_regex:
+      - ["py:(class|func|data|mod)", "(numpy|scipy|matplotlib|mpl_toolkits)\\..*"]
+      - [py:class, "ndarray|array_like|callable|optional"]
     bibtex_reference_style: author_year
     suppress_warnings: ["mystnb.unknown_mime_type"]

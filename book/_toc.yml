@@ -8,8 +8,10 @@ parts:
           - file: culp/01-introduction
           - file: culp/02a-general-approach
           - file: culp/02b-metric-body
+          - file: culp/02f-variation-of-elements
   - caption: Verification
     chapters:
       - file: verification
       - file: errata
       - file: bibliography
+      - file: api

@@ -562,9 +562,9 @@ def period(r, v, mu=1.0):
 def mean_motion(p, e, mu=1.0):
     """Mean motion n, so that the mean anomaly is M = n (t - T).
 
-    n = sqrt(mu / |a|**3) = sqrt(mu / p**3) |1 - e**2|**1.5 for an ellipse or hyperbola
-    and n = 2 sqrt(mu / p**3) for a parabola (Barker's equation in the form
-    M = D + D**3 / 3). With these, t - T = M / n is continuous across e = 1.
+    ``n = sqrt(mu / |a|**3) = sqrt(mu / p**3) |1 - e**2|**1.5`` for an ellipse or
+    hyperbola and ``n = 2 sqrt(mu / p**3)`` for a parabola (Barker's equation in the form
+    ``M = D + D**3 / 3``). With these, ``t - T = M / n`` is continuous across e = 1.
 
     Parameters
     ----------

@@ -12,7 +12,8 @@ Statuses:
     definition: transcribed and checked; a section, table or example: checked; a figure:
     regenerated).
 ``erratum``
-    the printed form is wrong; the correction is proven and checked.
+    the printed form (or a claim of the prose) is wrong; the correction is proven and
+    checked.
 ``partial``
     some layers passed, not all.
 ``missing``
@@ -31,6 +32,17 @@ CATALOG_DIR = Path(__file__).resolve().parent / "catalog"
 
 #: Report keys in book order.
 REPORTS = ("culp", "eades", "altman")
+
+#: What an erratum entry carries: equations give LaTeX, prose claims give text.
+ERRATUM_KEYS = (
+    "what",
+    "printed_latex",
+    "corrected_latex",
+    "printed_text",
+    "corrected_text",
+    "demonstration",
+    "witness",
+)
 
 #: Statuses in increasing order of completeness (``not-applicable`` ranks as complete).
 STATUS_RANK = {"missing": 0, "partial": 1, "erratum": 2, "verified": 2, "not-applicable": 2}
@@ -147,6 +159,8 @@ def _ledger_item(row, recorded):
             status = "partial"
     elif kind == "fig":
         status = "verified" if layers_seen["figure"] else "partial"
+    elif errata:
+        status = "erratum" if checked else "partial"
     else:
         status = "verified" if checked else "partial"
     if kind == "eq":
@@ -162,10 +176,7 @@ def _ledger_item(row, recorded):
     erratum = None
     if errata:
         e = errata[0]
-        erratum = {
-            k: e[k]
-            for k in ("what", "printed_latex", "corrected_latex", "demonstration", "witness")
-        }
+        erratum = {k: e[k] for k in ERRATUM_KEYS if k in e}
     return {
         "id": row["id"],
         "kind": kind,

@@ -177,7 +177,7 @@ def draw_cone(ax, grid, **style):
     return ax.plot_surface(g[..., 0], g[..., 1], g[..., 2], **options)
 
 
-def equal_aspect_3d(ax, points):
+def equal_aspect_3d(ax, points, *, zoom=1.0):
     """Give 3-D axes one scale on all three axes, fitted to ``points``.
 
     In the configuration space angles carry meaning (the 45° cones); equal scales keep
@@ -189,6 +189,9 @@ def equal_aspect_3d(ax, points):
         Target axes.
     points : array_like, shape (..., 3)
         Points that must be in view.
+    zoom : float
+        Magnification of the box in the axes (matplotlib's default leaves a wide margin
+        around a 3-D box).
 
     Examples
     --------
@@ -210,4 +213,111 @@ def equal_aspect_3d(ax, points):
     ax.set_xlim(lo[0], lo[0] + span[0])
     ax.set_ylim(lo[1], lo[1] + span[1])
     ax.set_zlim(lo[2], lo[2] + span[2])
-    ax.set_box_aspect(tuple(span / span.max()))
+    ax.set_box_aspect(tuple(span / span.max()), zoom=zoom)
+
+
+def draw_angle(ax, vertex, start, end, radius, *, label=None, label_radius=None, **style):
+    """Mark the plane angle at ``vertex`` turning counterclockwise from ``start`` to ``end``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Target (2-D) axes.
+    vertex : array_like, shape (2,)
+        Apex of the angle.
+    start, end : array_like, shape (2,)
+        Directions of its two sides (any length). A negative (clockwise) angle is drawn
+        when the counterclockwise turn from ``start`` to ``end`` exceeds 180°.
+    radius : float
+        Radius of the arc, in data units.
+    label : str, optional
+        Text placed at the middle of the arc, at ``label_radius`` (default 1.35 radius).
+    **style
+        Passed to ``ax.plot`` for the arc.
+
+    Returns
+    -------
+    float
+        The signed angle drawn, radians, in (-π, π].
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> round(draw_angle(ax, [0, 0], [1, 0], [0, 1], 0.2, label="a"), 12)
+    1.570796326795
+    >>> round(draw_angle(ax, [0, 0], [0, 1], [1, 0], 0.2), 12)
+    -1.570796326795
+    >>> plt.close("all")
+    """
+    import numpy as np
+
+    v = np.asarray(vertex, dtype=float)
+    a0 = np.arctan2(start[1], start[0])
+    turn = float(np.angle(np.exp(1j * (np.arctan2(end[1], end[0]) - a0))))
+    t = a0 + turn * np.linspace(0.0, 1.0, 60)
+    ax.plot(v[0] + radius * np.cos(t), v[1] + radius * np.sin(t), **style)
+    if label is not None:
+        rl = 1.35 * radius if label_radius is None else label_radius
+        mid = a0 + 0.5 * turn
+        ax.text(v[0] + rl * np.cos(mid), v[1] + rl * np.sin(mid), label, ha="center", va="center")
+    return turn
+
+
+def draw_facets(ax, points, triangles, colors, *, light=(0.3, -0.5, 0.8), **style):
+    """Draw triangles of a surface in 3-D (a convex hull's facets), flat-shaded.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.Axes3D
+        Target axes.
+    points : array_like, shape (n, 3)
+        Vertex coordinates.
+    triangles : array_like of int, shape (m, 3)
+        Vertex indices of each triangle (e.g. ``ConvexHull.simplices``).
+    colors : sequence of colours, length m, or one colour
+        Base colour of each triangle; it is darkened by the angle to ``light`` so the
+        shape reads without a lighting model (matplotlib has none for polygons).
+    light : array_like, shape (3,)
+        Direction toward the light.
+    **style
+        Passed to :class:`mpl_toolkits.mplot3d.art3d.Poly3DCollection`.
+
+    Returns
+    -------
+    mpl_toolkits.mplot3d.art3d.Poly3DCollection
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> ax = plt.figure().add_subplot(projection="3d")
+    >>> pts = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]])
+    >>> tris = np.array([[0, 1, 2], [0, 1, 3]])
+    >>> draw_facets(ax, pts, tris, "C0").get_facecolor().shape
+    (2, 4)
+    >>> plt.close("all")
+    """
+    import numpy as np
+    from matplotlib.colors import to_rgba_array
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    pts = np.asarray(points, dtype=float)
+    tri = np.asarray(triangles)
+    corners = pts[tri]
+    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    normal /= np.maximum(np.linalg.norm(normal, axis=1, keepdims=True), 1e-300)
+    towards = np.asarray(light, dtype=float) / np.linalg.norm(light)
+    # Two-sided shading: a facet's orientation in ``triangles`` carries no meaning.
+    shade = 0.55 + 0.45 * np.abs(normal @ towards)
+    rgba = np.broadcast_to(to_rgba_array(colors), (len(tri), 4)).copy()
+    rgba[:, :3] *= shade[:, None]
+    options = {"linewidths": 0.0, "edgecolors": "none"}
+    options.update(style)
+    collection = Poly3DCollection(corners, facecolors=rgba, **options)
+    ax.add_collection3d(collection)
+    return collection

@@ -210,6 +210,20 @@ def _render_summary(app, fromdoc, ledger):
     return "\n".join(out)
 
 
+def _erratum_forms(e):
+    if "printed_latex" in e:
+        return (
+            f"<p><b>Printed:</b></p><div class='math notranslate nohighlight'>"
+            f"\\[{html.escape(e['printed_latex'])}\\]</div>"
+            f"<p><b>Correct:</b></p><div class='math notranslate nohighlight'>"
+            f"\\[{html.escape(e['corrected_latex'])}\\]</div>"
+        )
+    return (
+        f"<p><b>The text claims:</b> {html.escape(e['printed_text'])}</p>"
+        f"<p><b>What holds:</b> {html.escape(e['corrected_text'])}</p>"
+    )
+
+
 def _render_errata(app, fromdoc, ledger):
     errata = [i for i in ledger["items"] if i["erratum"]]
     if not errata:
@@ -222,17 +236,31 @@ def _render_errata(app, fromdoc, ledger):
             f"<p>{html.escape(i['title'])} &mdash; "
             f"{_link(app, fromdoc, i['chapter'], _title(app, i['chapter']))}</p>"
             f"<p><b>What is wrong.</b> {html.escape(e['what'])}</p>"
-            f"<p><b>Printed:</b></p><div class='math notranslate nohighlight'>"
-            f"\\[{html.escape(e['printed_latex'])}\\]</div>"
-            f"<p><b>Correct:</b></p><div class='math notranslate nohighlight'>"
-            f"\\[{html.escape(e['corrected_latex'])}\\]</div>"
+            f"{_erratum_forms(e)}"
             f"<p><b>How it is shown.</b> {html.escape(e['demonstration'])}</p></section>"
         )
     out.append("</div>")
     return "\n".join(out)
 
 
+def _escape_bars(app, what, name, obj, options, lines):
+    """Docstrings write |x| for absolute values; reST would read a substitution."""
+    in_example = False
+    for k, line in enumerate(lines):
+        stripped = line.lstrip()
+        if stripped.startswith(">>>"):
+            in_example = True
+        elif not stripped:
+            in_example = False
+        if in_example or "|" not in line:
+            continue
+        # leave ``literals`` alone: split on the double backticks, escape the prose parts
+        parts = line.split("``")
+        lines[k] = "``".join(p if i % 2 else p.replace("|", r"\|") for i, p in enumerate(parts))
+
+
 def setup(app):
+    app.setup_extension("sphinx.ext.autodoc")
     app.add_config_value("hodolib_ledger_pages", ["verification", "errata"], "env")
     app.add_node(ledger_placeholder)
     app.add_node(record_node)
@@ -245,4 +273,5 @@ def setup(app):
     app.connect("env-get-outdated", _on_env_get_outdated)
     app.connect("doctree-resolved", _on_doctree_resolved)
     app.connect("build-finished", _on_build_finished)
+    app.connect("autodoc-process-docstring", _escape_bars)
     return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True}

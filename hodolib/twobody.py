@@ -1,6 +1,6 @@
 """Independent numerical reference for two-body motion.
 
-The equations of motion r'' = -mu r / |r|**3 (plus an optional perturbing acceleration)
+The equations of motion ``r'' = -mu r / |r|**3`` (plus an optional perturbing acceleration)
 are integrated with scipy's DOP853 at tight tolerances. This module deliberately shares
 no algebra with :mod:`hodolib.conics` -- no conic, anomaly or Kepler's equation -- so that
 agreement between the two is evidence that both are right.
@@ -18,7 +18,7 @@ __all__ = ["integrate_two_body", "two_body_acceleration"]
 
 
 def two_body_acceleration(r, mu=1.0):
-    """Point-mass gravitational acceleration -mu r / |r|**3.
+    """Point-mass gravitational acceleration ``-mu r / |r|**3``.
 
     Parameters
     ----------

@@ -9,7 +9,8 @@ claims of a section) is verified in up to three layers (see the book's introduct
    equal (:func:`derive`), or, when they are not equal, an erratum with the corrected form
    (:func:`erratum`);
 3. **checked** -- compared with an independent numerical computation (:func:`check`), or,
-   for a claim in the prose, tested (:func:`claim`).
+   for a claim in the prose, tested (:func:`claim`; a false claim with its correction:
+   :func:`claim_erratum`).
 
 Figures are recorded by :func:`figure`, items with nothing to verify by
 :func:`not_applicable`.
@@ -31,6 +32,7 @@ import sympy as sp
 
 from hodolib.ledger import catalogue_item
 
+#: MIME type of the verification records in the chapters' outputs.
 RECORD_MIME = "application/vnd.hodolib.record+json"
 
 #: Records made in this process, in order (the notebook outputs are the durable copy).
@@ -321,6 +323,73 @@ def claim(item_id, holds, *, statement, how):
         "n": int(h.size),
     }
     _emit(record, html_body=_badge("checked", item_id, f"{statement} ({how}; {h.size} cases)"))
+
+
+def claim_erratum(
+    item_id, *, printed, corrected, printed_holds, corrected_holds, what, demonstration
+):
+    """Record that a claim in the report's prose is false, and what holds instead.
+
+    The record is made only if the printed claim fails in at least one tested case and the
+    corrected claim holds in every one.
+
+    Parameters
+    ----------
+    item_id : str
+        Catalogue id (usually the section's).
+    printed, corrected : str
+        The claim as the report makes it, and as it is true.
+    printed_holds, corrected_holds : bool or array of bool
+        The two claims evaluated on the same tested cases.
+    what : str
+        What is wrong, in words.
+    demonstration : str
+        The cases tested and how.
+
+    Examples
+    --------
+    >>> claim_erratum("culp:sec:II.b", printed="x < 1 for all cases",
+    ...               corrected="x < 1 for e < 0.8", printed_holds=[True, False],
+    ...               corrected_holds=[True, True], what="fails for e >= 0.8",
+    ...               demonstration="two cases")
+    >>> claim_erratum("culp:sec:II.b", printed="p", corrected="c", printed_holds=[True],
+    ...               corrected_holds=[True], what="w", demonstration="d")
+    Traceback (most recent call last):
+    ...
+    hodolib.verify.VerificationError: culp:sec:II.b: the printed claim holds in every tested ...
+    """
+    catalogue_item(item_id)
+    p = np.asarray(printed_holds)
+    c = np.asarray(corrected_holds)
+    if p.dtype != bool or c.dtype != bool or p.size == 0 or c.size == 0:
+        raise VerificationError(f"{item_id}: claim_erratum needs non-empty boolean cases")
+    if p.all():
+        raise VerificationError(
+            f"{item_id}: the printed claim holds in every tested case; there is no erratum"
+        )
+    if not c.all():
+        raise VerificationError(
+            f"{item_id}: the corrected claim fails in {int((~c).sum())} of {c.size} cases"
+        )
+    record = {
+        "id": item_id,
+        "layer": "erratum",
+        "what": what,
+        "printed_text": printed,
+        "corrected_text": corrected,
+        "demonstration": demonstration,
+        "witness": {"printed_fails": int((~p).sum()), "cases": int(p.size)},
+    }
+    body = (
+        f"<div class='hodolib-erratum'><p><b>Erratum</b> <code>{html.escape(item_id)}</code>: "
+        f"{html.escape(what)}</p><p>The text claims: {html.escape(printed)}</p>"
+        f"<p>What holds: {html.escape(corrected)}</p>"
+        f"<p>{html.escape(demonstration)} (the printed claim fails in {int((~p).sum())} of "
+        f"{p.size} cases)</p></div>"
+    )
+    _emit(record, html_body=body)
+    # The corrected claim is itself a checked claim of the section.
+    claim(item_id, c, statement=corrected, how=demonstration)
 
 
 # --------------------------------------------------------------------------------------

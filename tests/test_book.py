@@ -54,7 +54,10 @@ def test_ledger_has_one_entry_per_catalogue_item(built_book):
         if item["status"] == "not-applicable":
             assert item["reason"], item["id"]
         if item["status"] == "erratum":
-            assert item["erratum"]["what"] and item["erratum"]["corrected_latex"], item["id"]
+            correction = item["erratum"].get("corrected_latex") or item["erratum"].get(
+                "corrected_text"
+            )
+            assert item["erratum"]["what"] and correction, item["id"]
 
 
 def test_no_verified_item_drops(built_book):

@@ -94,3 +94,18 @@ def test_unknown_record_id_is_an_error():
 
 def test_status_ranks_cover_every_status():
     assert set(STATUS_RANK) == {"missing", "partial", "erratum", "verified", "not-applicable"}
+
+
+def test_a_false_prose_claim_makes_its_section_an_erratum():
+    e = rec(
+        "culp:sec:II.b",
+        "erratum",
+        what="w",
+        printed_text="p",
+        corrected_text="c",
+        demonstration="d",
+        witness={},
+    )
+    assert status([e], "culp:sec:II.b")["status"] == "partial"
+    item = status([e, rec("culp:sec:II.b", "checked")], "culp:sec:II.b")
+    assert item["status"] == "erratum" and item["erratum"]["corrected_text"] == "c"

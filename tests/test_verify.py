@@ -100,3 +100,17 @@ def test_figure_only_for_figure_items(tmp_path, monkeypatch):
         V.figure("culp:eq:4", fig, parameters="-")
     V.figure("culp:fig:2", fig, parameters="-")
     assert (tmp_path / "culp" / "fig-2.png").stat().st_size > 0
+
+
+def test_claim_erratum_needs_a_failing_printed_claim_and_a_holding_correction():
+    kw = dict(printed="p", corrected="c", what="w", demonstration="d")
+    with pytest.raises(V.VerificationError, match="no erratum"):
+        V.claim_erratum("culp:sec:II.b", printed_holds=[True], corrected_holds=[True], **kw)
+    with pytest.raises(V.VerificationError, match="corrected claim fails in 1 of 2"):
+        V.claim_erratum(
+            "culp:sec:II.b", printed_holds=[False, True], corrected_holds=[True, False], **kw
+        )
+    V.claim_erratum(
+        "culp:sec:II.b", printed_holds=[False, True], corrected_holds=[True, True], **kw
+    )
+    assert [r["layer"] for r in V.RECORDS[-2:]] == ["erratum", "checked"]

@@ -32,14 +32,15 @@ FLAGS = [
 
 MATH_STATE = """async () => {
   const math = Array.from(document.querySelectorAll('.math'));
-  if (math.length === 0) return {loaded: true, total: 0, untypeset: 0, errors: 0};
+  if (math.length === 0) return {loaded: true, total: 0, untypeset: 0, errors: []};
   if (!window.MathJax || !MathJax.startup) return {loaded: false};
   await MathJax.startup.promise;
   return {
     loaded: true,
     total: math.length,
     untypeset: math.filter(m => !m.querySelector('mjx-container')).length,
-    errors: document.querySelectorAll('mjx-merror').length,
+    errors: Array.from(document.querySelectorAll('mjx-merror'))
+      .map(e => e.getAttribute('data-mjx-error')),
   };
 }"""
 
@@ -47,11 +48,15 @@ BROKEN_IMAGES = """() => Array.from(document.images)
   .filter(i => !i.complete || i.naturalWidth === 0).map(i => i.src)"""
 
 
+class QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
 @pytest.fixture(scope="module")
 def server(built_book):
-    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(built_book))
+    handler = functools.partial(QuietHandler, directory=str(built_book))
     httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    handler.log_message = lambda *a: None
     thread = threading.Thread(target=httpd.serve_forever, daemon=True)
     thread.start()
     yield f"http://127.0.0.1:{httpd.server_address[1]}"
@@ -95,4 +100,5 @@ def test_page_renders_offline(server, browser, page_name):
     assert not console, f"console errors: {console}"
     assert not broken, f"broken images: {broken}"
     assert math["loaded"], "MathJax did not load"
-    assert math["untypeset"] == 0 and math["errors"] == 0, math
+    assert math["untypeset"] == 0, f"{math['untypeset']} of {math['total']} formulas untypeset"
+    assert not math["errors"], f"MathJax errors: {math['errors']}"

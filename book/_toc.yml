@@ -8,7 +8,10 @@ parts:
           - file: culp/01-introduction
           - file: culp/02a-general-approach
           - file: culp/02b-metric-body
+          - file: culp/02c-tangent-planes
+          - file: culp/02d-bitangents
           - file: culp/02f-variation-of-elements
+          - file: culp/03a-results
   - caption: Verification
     chapters:
       - file: verification

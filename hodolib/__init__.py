@@ -8,6 +8,8 @@ The library is organised by physical concept, not by report:
 - :mod:`hodolib.twobody` -- an independent numerical reference for two-body motion;
 - :mod:`hodolib.configuration_space` -- Busemann's configuration space of coplanar orbits;
 - :mod:`hodolib.metric_body` -- Busemann's metric body and its convex portion;
+- :mod:`hodolib.necessary_condition` -- tangent planes, bitangents, the convex portion's
+  boundary: the region satisfying Culp's necessary condition;
 - :mod:`hodolib.orbit_variation` -- the elements' rates during an impulse, finite impulses;
 - :mod:`hodolib.verify` -- the three-layer verification records used by the book;
 - :mod:`hodolib.ledger` -- the catalogue of report items and the verification ledger;

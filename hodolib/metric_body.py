@@ -254,8 +254,10 @@ def metric_body_normal(e, ell, delta, psi, dv=1.0, mu=1.0):
     Returns
     -------
     ndarray, shape (..., 3)
-        Not normalised; it points out of the body where the surface is its outer boundary
-        (for ``dv > 0``).
+        Not normalised, and not consistently outward: since rho(psi + pi) = -rho while the
+        cross product keeps its sign, no fixed orientation of it points out of the body
+        everywhere (orient it by the sign of n . rho where that matters, as
+        :func:`hodolib.necessary_condition.unit_body` does).
 
     Examples
     --------

@@ -21,10 +21,13 @@ from pathlib import Path
 
 from docutils import nodes
 from sphinx.errors import ExtensionError
+from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective
 
 from hodolib.ledger import REPORTS, build_ledger, write_ledger
 from hodolib.verify import RECORD_MIME
+
+logger = logging.getLogger(__name__)
 
 STATUS_ORDER = ("verified", "erratum", "not-applicable", "partial", "missing")
 REPORT_TITLES = {"culp": "Culp (1966)", "eades": "Eades (1972)", "altman": "Altman"}
@@ -84,6 +87,19 @@ def _on_doctree_read(app, doctree):
     if records or app.env.docname in app.config.hodolib_ledger_pages:
         # Records render math as HTML, which Sphinx does not see: ask for MathJax here.
         app.env.get_domain("math").data["has_equations"][app.env.docname] = True
+
+
+def _check_tagged_math(app, doctree):
+    """Sphinx wraps a multi-line $$ block in a split environment, where MathJax refuses
+    a tag: such equations must be amsmath blocks (e.g. gather or align) of their own."""
+    for node in doctree.findall(nodes.math_block):
+        text = node.astext()
+        if r"\tag" in text and r"\\" in text and not node.get("nowrap"):
+            logger.warning(
+                "a multi-line $$ equation with a \\tag: write it as an amsmath block "
+                "(\\begin{gather} ... \\tag{N} \\end{gather})",
+                location=node,
+            )
 
 
 def _on_purge_doc(app, env, docname):
@@ -268,6 +284,7 @@ def setup(app):
     app.add_directive("errata-list", ErrataDirective)
     app.connect("builder-inited", _on_builder_inited)
     app.connect("doctree-read", _on_doctree_read)
+    app.connect("doctree-read", _check_tagged_math)
     app.connect("env-purge-doc", _on_purge_doc)
     app.connect("env-merge-info", _on_merge_info)
     app.connect("env-get-outdated", _on_env_get_outdated)

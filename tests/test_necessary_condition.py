@@ -1,0 +1,122 @@
+"""The convex portion of the metric body: Culp's slicing method against the support function."""
+
+import numpy as np
+import pytest
+
+from hodolib import conics, metric_body
+from hodolib import necessary_condition as nc
+
+RNG = np.random.default_rng(19660715)
+
+
+@pytest.mark.parametrize("e", [1e-3, 0.3, 0.7, 0.9])
+def test_tangent_plane_contains_finite_difference_tangents(e):
+    """c · ρ = 1 and c · ∂ρ = 0 with tangents by central differences (error O(h²))."""
+    delta = RNG.uniform(0.05, np.pi - 0.05, 50)
+    psi = RNG.uniform(-1.4, 1.4, 50)
+    h = 1e-5
+    c = nc.tangent_plane_coordinates(e, delta, psi)
+    rho, _ = nc.unit_body(e, delta, psi)
+    t_psi = (nc.unit_body(e, delta, psi + h)[0] - nc.unit_body(e, delta, psi - h)[0]) / (2 * h)
+    t_delta = (nc.unit_body(e, delta + h, psi)[0] - nc.unit_body(e, delta - h, psi)[0]) / (2 * h)
+    scale = np.linalg.norm(c, axis=-1)
+    assert np.allclose(np.sum(c * rho, axis=-1), 1.0, rtol=0, atol=1e-9)
+    assert np.all(np.abs(np.sum(c * t_psi, axis=-1)) <= 1e-7 * scale)
+    assert np.all(np.abs(np.sum(c * t_delta, axis=-1)) <= 1e-7 * scale)
+
+
+def test_symmetries_map_the_body_onto_itself():
+    """Eqs. (29)-(32) on random points: images are body points at the mapped parameters."""
+    e = RNG.uniform(0, 0.95, 200)
+    delta = RNG.uniform(-np.pi, np.pi, 200)
+    psi = RNG.uniform(-np.pi, np.pi, 200)
+    rho = nc.unit_body(e, delta, psi)[0]
+    mirrored = nc.unit_body(e, *nc.mirror_parameters(delta, psi))[0]
+    rotated = nc.unit_body(e, *nc.bottom_parameters(delta, psi))[0]
+    assert np.allclose(nc.mirror_xz(rho), mirrored, rtol=0, atol=1e-12 * np.abs(rho).max())
+    assert np.allclose(nc.rotate_about_y(rho), rotated, rtol=0, atol=1e-12 * np.abs(rho).max())
+
+
+@pytest.mark.parametrize("e", [0.05, 0.5, 0.9])
+def test_slicing_and_support_methods_agree(e):
+    """Every bitangent of the slicing method ends on the lip edge of the support method."""
+    for level in (0.01, 0.1, 0.4):
+        b = nc.slicing_bitangents(e, level, np.radians(np.arange(0.0, 180.001, 1.0)))
+        if b.kind.size == 0:
+            continue
+        lip = nc.lip_boundaries(e, b.delta1)
+        edge = np.where(b.kind == "top", lip.psi_top, lip.psi_mantle)
+        assert np.all(np.abs(b.psi1 - edge) < 1e-9)
+        gap = nc.support_gap(e, b.delta1, b.psi1)[0]
+        assert np.all(gap < 1e-10)
+
+
+def test_lip_is_a_supported_interval_between_horizontal_and_velocity():
+    for e in (0.01, 0.4, 0.8):
+        delta = np.radians(np.linspace(5, 175, 18))
+        lip = nc.lip_boundaries(e, delta)
+        gamma = np.arctan2(e * np.sin(delta), 1 - e * np.cos(delta))
+        assert np.all((-gamma < lip.psi_mantle) & (lip.psi_mantle < lip.psi_top))
+        assert np.all(lip.psi_top < 0)
+        inside = 0.5 * (lip.psi_mantle + lip.psi_top)
+        assert np.all(nc.support_gap(e, delta, inside)[0] <= nc.GAP_TOLERANCE)
+        for edge, sign in ((lip.psi_top, 1), (lip.psi_mantle, -1)):
+            assert np.all(nc.support_gap(e, delta, edge + sign * 1e-6)[0] > 0)
+
+
+def test_sampled_hull_agrees_with_support_function_to_grid_resolution():
+    """qhull on a 0.5° sample classifies points a grid step away from an edge correctly."""
+    e = 0.5
+    body = metric_body.convex_portion(e, 1.0, delta=720, psi=720)
+    half = (body.delta > 0.1) & (body.delta < np.pi - 0.1)
+    d = body.delta[half]
+    lip = nc.lip_boundaries(e, d)
+    step = body.psi[1]
+    psi = np.angle(np.exp(1j * body.psi))
+    clear_in = (psi > lip.psi_mantle[:, None] + step) & (psi < lip.psi_top[:, None] - step)
+    clear_out = (psi < lip.psi_mantle[:, None] - step) | (psi > lip.psi_top[:, None] + step)
+    upper = np.cos(body.psi) > 0
+    on = body.on_hull[half]
+    assert np.all(on[clear_in & upper[None, :]])
+    assert not np.any(on[clear_out & upper[None, :]])
+
+
+def test_region_symmetry_and_hohmann_group():
+    e = np.array([0.0, 0.2, 0.6, 0.9])[:, None]
+    theta = np.radians([0.0, 45.0, 180.0])[None, :]
+    b = nc.necessary_condition_bounds(e, theta)
+    m = nc.necessary_condition_bounds(e, -theta)
+    assert np.allclose(m.psi_star_top, -b.psi_star_mantle, atol=1e-12)
+    # γ(π) from the conic is a rounding error, ~1e-16 rad, not exactly 0
+    assert np.allclose(b.psi_star_mantle[:, [0, 2]], 0, atol=1e-14)
+    assert np.allclose(b.psi_star_top[0], 0, atol=1e-14)
+    assert np.all(nc.satisfies_necessary_condition(e, theta[:, [0, 2]], 0.0))
+
+
+def test_psi_star_bounds_lie_between_horizontal_and_velocity():
+    theta = np.radians(np.linspace(3, 177, 30))
+    for e in (0.1, 0.5, 0.9):
+        b = nc.necessary_condition_bounds(e, theta)
+        gamma = conics.flight_path_angle(e, theta)
+        assert np.all((0 < b.psi_star_mantle) & (b.psi_star_top < gamma))
+
+
+def test_lip_breaks_up_above_e_092():
+    lip = nc.lip_boundaries(0.95, np.radians([1.0, 5.0, 40.0]))
+    assert np.isnan(lip.psi_top[1]) and np.isfinite(lip.psi_top[[0, 2]]).all()
+
+
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: nc.necessary_condition_bounds(1.0, 0.0), r"e must lie in \[0, 1\); got 1.0"),
+        (lambda: nc.necessary_condition_bounds(-0.2, 0.0), r"e must lie in \[0, 1\); got -0.2"),
+        (lambda: nc.lip_boundaries(0.5, 4.0), r"delta must lie in \[0, 3.14159\]"),
+        (lambda: nc.satisfies_necessary_condition(0.5, 0.0, -3.2), "psi_star must lie in"),
+        (lambda: nc.tangent_plane_coordinates(0.5, np.nan, 0.0), "delta must be finite"),
+        (lambda: nc.slicing_bitangents(0.0, 0.1), r"e must lie in \(0, 1\)"),
+    ],
+)
+def test_bad_input_raises(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()

@@ -12,6 +12,11 @@ parts:
           - file: culp/02d-bitangents
           - file: culp/02f-variation-of-elements
           - file: culp/03a-results
+  - caption: Eades (1972), relative motion of orbiting satellites
+    chapters:
+      - file: eades/index
+        sections:
+          - file: eades/A-cartesian-linear-solution
   - caption: Verification
     chapters:
       - file: verification

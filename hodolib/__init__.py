@@ -11,6 +11,8 @@ The library is organised by physical concept, not by report:
 - :mod:`hodolib.necessary_condition` -- tangent planes, bitangents, the convex portion's
   boundary: the region satisfying Culp's necessary condition;
 - :mod:`hodolib.orbit_variation` -- the elements' rates during an impulse, finite impulses;
+- :mod:`hodolib.relative_motion` -- the Clohessy-Wiltshire solution, intercept, and the
+  exact relative motion of two orbiting particles;
 - :mod:`hodolib.verify` -- the three-layer verification records used by the book;
 - :mod:`hodolib.ledger` -- the catalogue of report items and the verification ledger;
 - :mod:`hodolib.plotting` -- drawing primitives and deterministic figure files.

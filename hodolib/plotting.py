@@ -321,3 +321,68 @@ def draw_facets(ax, points, triangles, colors, *, light=(0.3, -0.5, 0.8), **styl
     collection = Poly3DCollection(corners, facecolors=rgba, **options)
     ax.add_collection3d(collection)
     return collection
+
+
+def draw_vector(ax, tail, vector, *, label=None, head=0.06, label_shift=(0.0, 0.0, 0.0), **style):
+    """Draw a vector (a position, a unit vector of a frame) as an arrow from ``tail``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes or mpl_toolkits.mplot3d.Axes3D
+        Target axes; 2-D axes take 2-D vectors, 3-D axes 3-D ones.
+    tail, vector : array_like, shape (2,) or (3,)
+        Start of the arrow and the vector itself, in data units.
+    label : str, optional
+        Text placed just beyond the tip, shifted by ``label_shift`` (data units).
+    head : float
+        Length of the arrow head, in data units (the same for every arrow of a figure,
+        whatever its length).
+    **style
+        Passed to ``ax.quiver`` (3-D) or as ``arrowprops`` to ``ax.annotate`` (2-D).
+
+    Returns
+    -------
+    artist
+        The quiver (3-D) or annotation (2-D).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> ax = plt.figure().add_subplot(projection="3d")
+    >>> q = draw_vector(ax, [0, 0, 0], [1.0, 0, 0], label="x", color="k")
+    >>> [tuple(float(c) for c in text.get_position()) for text in ax.texts]
+    [(1.0, 0.0)]
+    >>> fig, ax2 = plt.subplots()
+    >>> draw_vector(ax2, [0, 0], [0, 2.0], label="y").xy
+    (0.0, 2.0)
+    >>> plt.close("all")
+    """
+    import numpy as np
+
+    p = np.asarray(tail, dtype=float)
+    d = np.asarray(vector, dtype=float)
+    if p.shape != d.shape or p.shape not in ((2,), (3,)):
+        raise ValueError(
+            f"tail and vector must both have shape (2,) or (3,); got {p.shape} and {d.shape}"
+        )
+    length = float(np.linalg.norm(d))
+    tip = p + d
+    if getattr(ax, "name", "") == "3d":
+        if d.shape != (3,):
+            raise ValueError(f"3-D axes need 3-D vectors; got shape {d.shape}")
+        ratio = min(head / length, 0.5) if length > 0 else 0.0
+        artist = ax.quiver(*p, *d, arrow_length_ratio=ratio, **style)
+        if label is not None:
+            ax.text(*(tip + np.asarray(label_shift, dtype=float)), label, ha="center", va="center")
+        return artist
+    if d.shape != (2,):
+        raise ValueError(f"2-D axes need 2-D vectors; got shape {d.shape}")
+    props = {"arrowstyle": "-|>", "shrinkA": 0, "shrinkB": 0}
+    props.update(style)
+    artist = ax.annotate("", xy=(float(tip[0]), float(tip[1])), xytext=tuple(p), arrowprops=props)
+    if label is not None:
+        shift = np.asarray(label_shift, dtype=float)[:2]
+        ax.text(*(tip + shift), label, ha="center", va="center")
+    return artist

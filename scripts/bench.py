@@ -13,6 +13,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import yaml
 from jupyter_cache import get_cache
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -34,12 +35,28 @@ def build(book, env):
     return elapsed
 
 
+def toc_chapters(book):
+    """The chapter files of the table of contents, in book order."""
+    toc = yaml.safe_load((book / "_toc.yml").read_text())
+    files = []
+
+    def walk(entries):
+        for entry in entries:
+            if "file" in entry:
+                files.append(book / f"{entry['file']}.md")
+            walk(entry.get("sections", []))
+
+    for part in toc.get("parts", []):
+        walk(part["chapters"])
+    return files
+
+
 def change_one_chapter(book):
-    """Append a comment to the first code cell of the last chapter that has one."""
-    for chapter in sorted(book.rglob("*.md"), reverse=True):
+    """Append a comment to the first code cell of the last chapter in the book that has one."""
+    for chapter in reversed(toc_chapters(book)):
         text = chapter.read_text()
         marker = "```{code-cell} ipython3\n"
-        if marker in text and "_build" not in chapter.parts:
+        if marker in text:
             head, tail = text.split(marker, 1)
             tail = tail.split("\n```", 1)
             chapter.write_text(f"{head}{marker}{tail[0]}\n# bench{chr(10)}```{tail[1]}")

@@ -28,7 +28,14 @@ $(STAMP): requirements.txt pyproject.toml
 
 venv: $(STAMP)
 
-book: $(STAMP)
+# The execution cache knows the chapters' code, not the library's: a changed library
+# re-executes every chapter (and re-reads every page, so that Sphinx asks the cache).
+$(BUILD)/.library-stamp: $(wildcard hodolib/*.py hodolib/catalog/*.csv) | $(STAMP)
+	rm -rf $(BUILD)/.jupyter_cache $(BUILD)/.doctrees
+	mkdir -p $(BUILD)
+	touch $@
+
+book: $(STAMP) $(BUILD)/.library-stamp
 	$(VENV)/bin/jupyter-book build book -W -n --keep-going
 	$(PY) -m hodolib.ledger $(BUILD)/ledger.json
 	@echo "The book: $(abspath $(BUILD)/html/index.html)"

@@ -18,6 +18,7 @@ parse:
 bibtex_bibfiles: [references.bib]
 
 html:
+  favicon: _static/favicon.png
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false

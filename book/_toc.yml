@@ -11,12 +11,26 @@ parts:
           - file: culp/02c-tangent-planes
           - file: culp/02d-bitangents
           - file: culp/02f-variation-of-elements
+          - file: culp/02g-multiple-impulse
           - file: culp/03a-results
+          - file: culp/03b-sample-maneuver
+          - file: culp/03c-conclusion
   - caption: Eades (1972), relative motion of orbiting satellites
     chapters:
       - file: eades/index
         sections:
+          - file: eades/01-introduction
+          - file: eades/02a-relative-motion-ellipse
+          - file: eades/02b-shell-coordinates
+          - file: eades/03a-ejected-objects
+          - file: eades/03b-intercept-rendezvous
+          - file: eades/04-second-order
+          - file: eades/05-thrusting-particle
           - file: eades/A-cartesian-linear-solution
+          - file: eades/B-shell-coordinates
+          - file: eades/C-line-of-sight
+          - file: eades/D-thrusting
+          - file: eades/E-second-order
   - caption: Verification
     chapters:
       - file: verification

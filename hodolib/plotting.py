@@ -386,3 +386,63 @@ def draw_vector(ax, tail, vector, *, label=None, head=0.06, label_shift=(0.0, 0.
         shift = np.asarray(label_shift, dtype=float)[:2]
         ax.text(*(tip + shift), label, ha="center", va="center")
     return artist
+
+
+def draw_clockwise_angle(ax, vertex, start, angle, radius, *, label=None, **style):
+    """Mark a plane angle turning *clockwise* from the direction ``start`` by ``angle``.
+
+    Unlike :func:`draw_angle`, which draws the smaller turn between two directions, this
+    draws the whole turn, so that an angle above 180° (a look angle measured against the
+    motion, Eades's Figs. C.1, C.2) shows as such.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Target (2-D) axes.
+    vertex, start : array_like, shape (2,)
+        Apex of the angle and the direction it is measured from.
+    angle : float
+        The clockwise turn, radians, in [0, 2π).
+    radius : float
+        Radius of the arc, in data units.
+    label : str, optional
+        Text placed at the middle of the arc, at 1.35 radius.
+    **style
+        Passed to ``ax.plot``.
+
+    Returns
+    -------
+    ndarray, shape (2,)
+        The unit direction at the end of the turn.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> fig, ax = plt.subplots()
+    >>> np.round(draw_clockwise_angle(ax, [0, 0], [0, 1], 0.5 * np.pi, 0.2), 12) + 0.0
+    array([1., 0.])
+    >>> np.round(draw_clockwise_angle(ax, [0, 0], [0, 1], 1.5 * np.pi, 0.2), 12) + 0.0
+    array([-1.,  0.])
+    >>> plt.close("all")
+    """
+    import numpy as np
+
+    if not 0.0 <= angle < 2.0 * np.pi:
+        raise ValueError(f"angle must be in [0, 2 pi); got {angle}")
+    v = np.asarray(vertex, dtype=float)
+    a0 = np.arctan2(start[1], start[0])
+    t = a0 - angle * np.linspace(0.0, 1.0, 90)
+    ax.plot(v[0] + radius * np.cos(t), v[1] + radius * np.sin(t), **style)
+    if label is not None:
+        mid = a0 - 0.5 * angle
+        ax.text(
+            v[0] + 1.35 * radius * np.cos(mid),
+            v[1] + 1.35 * radius * np.sin(mid),
+            label,
+            ha="center",
+            va="center",
+        )
+    return np.array([np.cos(t[-1]), np.sin(t[-1])])

@@ -26,6 +26,7 @@ ledger. Outside a notebook the records are kept in :data:`RECORDS` only.
 import base64
 import html
 import random
+import re
 
 import numpy as np
 import sympy as sp
@@ -468,8 +469,27 @@ def _tag(item):
     return item["number"].split("-")[0] if item["kind"] == "eq" else None
 
 
+def _latex(expr):
+    r"""sympy's LaTeX, with primed subscripted symbols braced before an exponent.
+
+    A symbol named ``\xi'_0`` prints as ``\xi'_{0}``; squared, ``\xi'_{0}^{2}`` is a double
+    exponent (the prime is one), which MathJax rejects.
+
+    Examples
+    --------
+    >>> print(_latex(sp.Symbol(r"\xi'_0") ** 2))
+    {\xi'_{0}}^{2}
+    >>> print(_latex(sp.Symbol(r"{\xi}'_0") ** 2))
+    {{\xi}'_0}^{2}
+    """
+    return _PRIMED_POWER.sub(r"{\1}^", sp.latex(expr))
+
+
+_PRIMED_POWER = re.compile(r"((?:\\?[A-Za-z]+|\{\\?[A-Za-z]+\})'+_(?:\{[^{}]*\}|[A-Za-z0-9]))\^")
+
+
 def _latex_block(parts, tag=None):
-    body = r" \\ ".join(sp.latex(p) for p in parts)
+    body = r" \\ ".join(_latex(p) for p in parts)
     if len(parts) > 1:
         body = r"\begin{gathered}" + body + r"\end{gathered}"
     if tag:
@@ -550,13 +570,18 @@ def _proven_equal(a, b):
 
 def _numeric_witness(a, b, tries=40):
     """A point where a and b differ numerically, or None."""
-    symbols = sorted((a - b).free_symbols, key=str)
-    f = sp.lambdify(symbols, [a, b], modules="numpy")
+    # every symbol of either side: one that cancels from a - b must still be bound
+    symbols = sorted(a.free_symbols | b.free_symbols, key=str)
+    f = sp.lambdify(symbols, [a, b], modules="numpy", dummify=True)
     rng = random.Random(20261213)
     for _ in range(tries):
         point = [rng.uniform(0.1, 0.9) for _ in symbols]
         with np.errstate(all="ignore"):
-            va, vb = (complex(v) for v in f(*[complex(p) for p in point]))
+            try:
+                # complex, so that a square root of a negative value is a value, not a NaN
+                va, vb = (complex(v) for v in f(*[complex(p) for p in point]))
+            except TypeError:  # e.g. atan2, which has no complex form: real points then
+                va, vb = (complex(v) for v in f(*point))
         if not (np.isfinite(va) and np.isfinite(vb)):
             continue
         if abs(va - vb) > 1e-6 * (abs(va) + abs(vb) + 1e-300):

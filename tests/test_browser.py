@@ -77,6 +77,8 @@ def browser():
 @pytest.mark.parametrize("page_name", toc_files())
 def test_page_renders_offline(server, browser, page_name):
     context = browser.new_context()
+    # generous: a page with many figures on a loaded two-core machine takes seconds
+    context.set_default_timeout(120_000)
     page = context.new_page()
     outside, console = [], []
 

@@ -1,0 +1,673 @@
+"""Relative motion of a thrusting satellite: the linear solution with a constant thrust
+(Eades 1972, Appendix D and Chapter V), its intercept thrust, and the exact motion it
+approximates.
+
+Frame and conventions are those of :mod:`hodolib.relative_motion` (Eades's Appendix A):
+``x`` radial outward, ``y`` along-track ahead, ``z`` along the target's orbit normal,
+interceptor minus target, rates seen in the rotating frame. The interceptor carries a
+constant *specific thrust* ``T = (T_x, T_y, T_z) = F / m_I`` (force per unit mass, an
+acceleration) with fixed components on the rotating axes; the linearized equations are
+(eq. D.1)
+
+    x'' - 2 n y' - 3 n**2 x = T_x,   y'' + 2 n x' = T_y,   z'' + n**2 z = T_z,
+
+with ``n = phi_T dot`` the mean motion of the circular target orbit. Their solution is
+linear in the initial state and in the thrust,
+
+    state(t) = Phi(t) state(0) + Gamma(t) T,
+
+``Phi`` the coasting state-transition matrix of
+:func:`hodolib.relative_motion.cw_state_transition` and ``Gamma`` the 6 x 3 forced
+response of :func:`thrust_response_matrix` (the thrust coefficients of eq. D.11 and of
+its derivative). Eades's dimensionless thrust (eq. D.9) is ``tau = T / (r_T n**2)``, the
+thrust over the target's centripetal acceleration (:func:`dimensionless_thrust`); with
+lengths in ``r_T`` and times in ``1/n`` the same formulas hold with ``n = 1``.
+
+The exact reference :func:`exact_thrusting_motion` integrates target and interceptor in
+inertial space, the thrust added to the interceptor as a perturbing acceleration along the
+target's rotating axes; it shares no algebra with the linear solution.
+"""
+
+import numpy as np
+
+from hodolib.relative_motion import (
+    SINGULAR_TRANSFER_RCOND,
+    cw_state_transition,
+    inertial_to_rotating,
+    rotating_frame,
+    rotating_to_inertial,
+)
+from hodolib.twobody import integrate_two_body
+from hodolib.validation import finite, positive, vectors
+
+__all__ = [
+    "dimensional_thrust",
+    "dimensionless_thrust",
+    "exact_thrusting_motion",
+    "intercept_thrust",
+    "thrust_response_matrix",
+    "thrusting_propagate",
+]
+
+#: Below this |n t| the angle-minus-sine ``n t - sin n t`` is summed from its series: the
+#: direct difference loses ``log10(6 / (n t)**2)`` digits to cancellation.
+_SERIES_ANGLE = 0.1
+
+
+def _angle_minus_sine(phi):
+    """``phi - sin(phi)`` without cancellation at small ``phi``."""
+    p2 = phi * phi
+    # Terms to phi**13: the first neglected one is below 1e-19 of phi**3 / 6 for |phi| < 0.1.
+    series = (
+        phi
+        * p2
+        / 6.0
+        * (1 - p2 / 20 * (1 - p2 / 42 * (1 - p2 / 72 * (1 - p2 / 110 * (1 - p2 / 156)))))
+    )
+    return np.where(np.abs(phi) < _SERIES_ANGLE, series, phi - np.sin(phi))
+
+
+def thrust_response_matrix(n, t):
+    """Forced response Gamma(t) of the linear relative motion to a constant thrust.
+
+    The relative state reached at time ``t`` from a zero initial state under the constant
+    specific thrust ``T`` is ``Gamma(t) @ T``. With ``phi = n t`` (Eades's ``phi_T``),
+    ``c = cos phi``, ``s = sin phi``, the displacement rows are the thrust coefficients
+    ``[K]`` of Eades's eqs. (D.11), (D.12)::
+
+        x = [(1 - c) T_x + 2 (phi - s) T_y] / n**2
+        y = [-2 (phi - s) T_x + (4 (1 - c) - 3 phi**2 / 2) T_y] / n**2
+        z = (1 - c) T_z / n**2
+
+    and the rate rows their time derivatives.
+
+    Parameters
+    ----------
+    n : array_like
+        Mean motion of the circular target orbit, > 0 (radians per unit time).
+    t : array_like
+        Time since the thrust was switched on, any sign; broadcast against ``n``.
+
+    Returns
+    -------
+    ndarray
+        Shape ``broadcast(n, t).shape + (6, 3)``.
+
+    Examples
+    --------
+    A radial thrust for half a revolution (n = 1): the particle rises by 2 T_x and falls
+    behind by 2 pi T_x (Eades's eq. V.4a):
+
+    >>> np.round(thrust_response_matrix(1.0, np.pi)[:, 0], 12) + 0.0
+    array([ 2.        , -6.28318531,  0.        ,  0.        , -4.        ,
+            0.        ])
+    """
+    n = positive("n", n)
+    t = finite("t", t)
+    try:
+        n, t = np.broadcast_arrays(n, t)
+    except ValueError:
+        raise ValueError(
+            f"n and t must broadcast; got shapes {np.shape(n)} and {np.shape(t)}"
+        ) from None
+    phi = n * t
+    s = np.sin(phi)
+    # 1 - cos(phi) without the cancellation that loses it for small phi.
+    one_minus_c = 2.0 * np.sin(0.5 * phi) ** 2
+    phi_minus_s = _angle_minus_sine(phi)
+    n2 = n * n
+    gamma = np.zeros(phi.shape + (6, 3))
+    gamma[..., 0, 0] = one_minus_c / n2
+    gamma[..., 0, 1] = 2.0 * phi_minus_s / n2
+    gamma[..., 1, 0] = -2.0 * phi_minus_s / n2
+    gamma[..., 1, 1] = (4.0 * one_minus_c - 1.5 * phi**2) / n2
+    gamma[..., 2, 2] = one_minus_c / n2
+    gamma[..., 3, 0] = s / n
+    gamma[..., 3, 1] = 2.0 * one_minus_c / n
+    gamma[..., 4, 0] = -2.0 * one_minus_c / n
+    # 4 s - 3 phi = phi - 4 (phi - s): the series form keeps it accurate near phi = 0.
+    gamma[..., 4, 1] = (phi - 4.0 * phi_minus_s) / n
+    gamma[..., 5, 2] = s / n
+    return gamma
+
+
+def thrusting_propagate(state0, thrust, t, n):
+    """Relative states under a constant thrust, by the linear solution (eqs. D.8, D.10).
+
+    ``state(t) = Phi(t) @ state0 + Gamma(t) @ thrust``: the coasting motion of
+    :func:`hodolib.relative_motion.cw_propagate` plus the forced response of
+    :func:`thrust_response_matrix`.
+
+    Parameters
+    ----------
+    state0 : array_like
+        Relative states ``(x, y, z, x dot, y dot, z dot)`` at t = 0, shape (..., 6).
+    thrust : array_like
+        Specific thrust ``(T_x, T_y, T_z)`` on the rotating axes (force per unit mass of the
+        interceptor), shape (..., 3).
+    t : array_like
+        Times since the initial states, any sign.
+    n : array_like
+        Mean motion of the circular target orbit, > 0.
+
+    The batch shapes ``state0.shape[:-1]``, ``thrust.shape[:-1]``, ``t`` and ``n``
+    broadcast together. In Eades's dimensionless variables (state of
+    :func:`hodolib.relative_motion.dimensionless_state`, thrust ``tau`` of
+    :func:`dimensionless_thrust`, time ``phi_T``) use ``n = 1``.
+
+    Returns
+    -------
+    ndarray
+        Shape ``broadcast(...) + (6,)``.
+
+    Examples
+    --------
+    Eades's ejected particle with unit along-track thrust, after one revolution: it has
+    moved out by 4 pi tau_eta and back by 6 pi**2 tau_eta (eq. V.3a, corrected):
+
+    >>> state = thrusting_propagate(np.zeros(6), [0.0, 1.0, 0.0], 2 * np.pi, 1.0)
+    >>> np.round(state, 9) + 0.0
+    array([ 12.56637061, -59.21762641,   0.        ,   0.        ,
+           -18.84955592,   0.        ])
+    """
+    state0 = vectors("state0", state0, dims=(6,))
+    thrust = vectors("thrust", thrust, dims=(3,))
+    t = finite("t", t)
+    n = positive("n", n)
+    try:
+        np.broadcast_shapes(state0.shape[:-1], thrust.shape[:-1], t.shape, n.shape)
+    except ValueError:
+        raise ValueError(
+            f"state0 (batch shape {state0.shape[:-1]}), thrust {thrust.shape[:-1]}, "
+            f"t {t.shape} and n {n.shape} must broadcast"
+        ) from None
+    return np.einsum("...ij,...j->...i", cw_state_transition(n, t), state0) + np.einsum(
+        "...ij,...j->...i", thrust_response_matrix(n, t), thrust
+    )
+
+
+def intercept_thrust(state0, t, n):
+    """Constant thrust that brings the interceptor to the target at time ``t`` under the
+    linear solution (eqs. D.13, D.14; dimensionless D.15, V.2 with ``n = 1``).
+
+    Solves ``{J*} + [K*] {T*} = 0`` for ``T*``, with ``{J*}`` the coasting displacement
+    at ``t`` and ``[K*]`` the displacement rows of :func:`thrust_response_matrix`.
+
+    Parameters
+    ----------
+    state0 : array_like
+        Relative states at t = 0, shape (..., 6).
+    t : array_like
+        Intercept time ``t*``, any sign except a singular one (below).
+    n : array_like
+        Mean motion of the circular target orbit, > 0.
+
+    Returns
+    -------
+    ndarray
+        Specific thrust ``(T_x, T_y, T_z)*``, shape ``broadcast(...) + (3,)``.
+
+    Raises
+    ------
+    ValueError
+        At a singular intercept time, naming ``t`` and ``n``: the thrust matrix is singular
+        in the plane where Eades's determinant ``Delta = 8 (1 - cos phi - phi sin phi) +
+        phi**2 (5 + 3 cos phi) / 2`` vanishes (only at ``phi = n t = 0``) and out of the
+        plane where ``1 - cos phi = 0`` (``phi = 2 k pi``). A time is rejected when the
+        reciprocal condition number of the dimensionless matrix ``n**2 [K*]`` is below
+        :data:`hodolib.relative_motion.SINGULAR_TRANSFER_RCOND`.
+
+    Examples
+    --------
+    From 1 unit behind the target, intercept in half a revolution (n = 1):
+
+    >>> np.round(intercept_thrust([0.0, -1.0, 0.0, 0.0, 0.0, 0.0], np.pi, 1.0), 9) + 0.0
+    array([-0.24287906,  0.07731081,  0.        ])
+    >>> intercept_thrust(np.zeros(6), 2 * np.pi, 1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: the intercept time t = 6.283185307179586 is singular for n = 1.0 ...
+    """
+    state0 = vectors("state0", state0, dims=(6,))
+    t = finite("t", t)
+    n = positive("n", n)
+    try:
+        batch = np.broadcast_shapes(state0.shape[:-1], t.shape, n.shape)
+    except ValueError:
+        raise ValueError(
+            f"state0 (batch shape {state0.shape[:-1]}), t {t.shape} and n {n.shape} must broadcast"
+        ) from None
+    coast = np.einsum("...ij,...j->...i", cw_state_transition(n, t)[..., :3, :], state0)
+    k = thrust_response_matrix(n, t)[..., :3, :]
+    # The dimensionless matrix has entries of order one (or phi**2); its conditioning decides.
+    sv = np.linalg.svd((n * n)[..., None, None] * k, compute_uv=False)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rcond = np.where(sv[..., 0] > 0.0, sv[..., -1] / sv[..., 0], 0.0)
+    singular = rcond < SINGULAR_TRANSFER_RCOND
+    if singular.any():
+        tb, nb = np.broadcast_arrays(t, n)
+        i = np.unravel_index(np.flatnonzero(singular)[0], singular.shape)
+        ti, ni = float(tb[i]), float(nb[i])
+        raise ValueError(
+            f"the intercept time t = {ti!r} is singular for n = {ni!r} (nt = {ni * ti:.6g} "
+            f"rad, reciprocal condition number of n**2 K {float(rcond[i]):.2e} < "
+            f"{SINGULAR_TRANSFER_RCOND:.2e}): the thrust matrix is singular at nt = 0 in "
+            "the plane and at nt = 2 k pi out of the plane"
+        )
+    k = np.broadcast_to(k, batch + (3, 3))
+    coast = np.broadcast_to(coast, batch + (3,))
+    return -np.linalg.solve(k, coast[..., None])[..., 0]
+
+
+def dimensionless_thrust(thrust, n, r_T):
+    """Eades's dimensionless thrust ``tau = T / (r_T n**2)`` (eq. D.9).
+
+    Parameters
+    ----------
+    thrust : array_like
+        Specific thrust ``(T_x, T_y, T_z)``, shape (..., 3).
+    n, r_T : array_like
+        Mean motion (> 0) and radius (> 0) of the circular target orbit.
+
+    Returns
+    -------
+    ndarray
+        ``(tau_xi, tau_eta, tau_zeta)``, shape ``broadcast(...) + (3,)``.
+
+    Examples
+    --------
+    A 1 mm/s**2 thrust in a 500 km orbit, against the centripetal acceleration:
+
+    >>> n = np.sqrt(398600.4418 / 6878.137**3)
+    >>> np.round(dimensionless_thrust([1e-6, 0.0, 0.0], n, 6878.137), 9) + 0.0
+    array([0.00011869, 0.        , 0.        ])
+    """
+    thrust = vectors("thrust", thrust, dims=(3,))
+    n = positive("n", n)[..., None]
+    r_T = positive("r_T", r_T)[..., None]
+    return thrust / (r_T * n * n)
+
+
+def dimensional_thrust(tau, n, r_T):
+    """Specific thrust ``T = tau r_T n**2`` from Eades's dimensionless thrust (eq. D.9).
+
+    The inverse of :func:`dimensionless_thrust`.
+
+    Examples
+    --------
+    >>> dimensional_thrust([1.0, 0.0, 0.5], 2.0, 3.0)
+    array([12.,  0.,  6.])
+    """
+    tau = vectors("tau", tau, dims=(3,))
+    n = positive("n", n)[..., None]
+    r_T = positive("r_T", r_T)[..., None]
+    return tau * (r_T * n * n)
+
+
+def exact_thrusting_motion(state0, thrust, t, n, a, *, rtol=1e-12, atol=1e-12):
+    """Exact relative motion of a thrusting interceptor about a circular target orbit, by
+    numerical integration of both satellites in inertial space.
+
+    The set-up is that of :func:`hodolib.relative_motion.exact_relative_motion` (target
+    starting at ``(a, 0, 0)`` with velocity ``(0, n a, 0)``); each interceptor carries the
+    constant specific thrust ``thrust`` along the target's *current* rotating axes
+    (computed from the integrated target state), added to gravity as a perturbing
+    acceleration of :func:`hodolib.twobody.integrate_two_body`.
+
+    Parameters
+    ----------
+    state0 : array_like
+        Relative states at t = 0, shape (6,) or (m, 6).
+    thrust : array_like
+        Specific thrust ``(T_x, T_y, T_z)``, shape (3,) or (m, 3), one per state.
+    t : array_like
+        1-D array of times since the initial state.
+    n, a : float
+        Mean motion and radius of the target's circular orbit, > 0.
+    rtol, atol : float, optional
+        Integrator tolerances in canonical units (lengths in ``a``, speeds in ``n a``).
+
+    Returns
+    -------
+    ndarray
+        Shape ``(len(t),) + state0.shape``.
+
+    Examples
+    --------
+    With a thrust of the order of the separation, the linear solution is right to second
+    order (here separation and thrust about 1e-3 in canonical units):
+
+    >>> state0, thrust = [1e-3, 0.0, 0.0, 0.0, -2e-3, 0.0], [0.0, 1e-3, 0.0]
+    >>> exact = exact_thrusting_motion(state0, thrust, [np.pi], 1.0, 1.0)
+    >>> linear = thrusting_propagate(state0, thrust, np.pi, 1.0)
+    >>> bool(np.max(np.abs(exact - linear)) < 1e-4)
+    True
+    """
+    state0 = vectors("state0", state0, dims=(6,))
+    if state0.ndim > 2:
+        raise ValueError(f"state0 must have shape (6,) or (m, 6); got shape {state0.shape}")
+    thrust = vectors("thrust", thrust, dims=(3,))
+    states = np.atleast_2d(state0)
+    try:
+        thrusts = np.broadcast_to(thrust, states.shape[:-1] + (3,))
+    except ValueError:
+        raise ValueError(
+            f"thrust of shape {thrust.shape} does not match state0 of shape {state0.shape}"
+        ) from None
+    t = finite("t", t)
+    if t.ndim != 1:
+        raise ValueError(f"t must be a 1-D array of times; got shape {t.shape}")
+    n = float(positive("n", n))
+    a = float(positive("a", a))
+    # Canonical units: lengths in a, times in 1/n, speeds in n a, accelerations in n**2 a.
+    scale = np.array([a, a, a, n * a, n * a, n * a])
+    states = states / scale
+    thrusts = thrusts / (n * n * a)
+    r_target0, v_target0 = np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])
+    r_i0, v_i0 = rotating_to_inertial(states, r_target0, v_target0)
+
+    def thrust_acceleration(time, r, v):
+        # The axes follow the integrated target (row 0), so the thrust direction carries
+        # no assumption about the target's motion.
+        e_x, e_y, e_z, _ = rotating_frame(r[0], v[0])
+        acc = np.zeros_like(r)
+        acc[1:] = thrusts[:, :1] * e_x + thrusts[:, 1:2] * e_y + thrusts[:, 2:3] * e_z
+        return acc
+
+    r, v = integrate_two_body(
+        np.vstack([r_target0, r_i0]),
+        np.vstack([v_target0, v_i0]),
+        n * t,
+        acceleration=thrust_acceleration,
+        rtol=rtol,
+        atol=atol,
+    )
+    rel = inertial_to_rotating(r[:, 1:], v[:, 1:], r[:, :1], v[:, :1]) * scale
+    return rel.reshape((t.size,) + state0.shape)
+
+
+# Eades's worked examples of Section V.5: particles ejected from the target with zero
+# initial state and unit (unscaled) dimensionless thrusts. The report prints no table,
+# only the trace geometry in words and formulas (centres, semi-axes, drift rates, slopes),
+# so those are the "printed" values; the "computed" ones are measured on the library's
+# solution by a least-squares fit, not taken from Eades's formulas.
+
+#: One revolution sampled finely enough for the fits and the maximum search below.
+_EXAMPLE_PHI = np.linspace(0.0, 4.0 * np.pi, 4001)
+
+
+def _ejected(tau):
+    return thrusting_propagate(np.zeros(6), tau, _EXAMPLE_PHI, 1.0)
+
+
+def _decompose(values):
+    """Split a trace coordinate into its secular part ``c0 + c1 phi + c2 phi**2`` and its
+    oscillation ``p cos phi + q sin phi`` (the solution lies exactly in this span)."""
+    basis = np.stack(
+        [np.ones_like(_EXAMPLE_PHI), _EXAMPLE_PHI, _EXAMPLE_PHI**2, np.cos(_EXAMPLE_PHI),
+         np.sin(_EXAMPLE_PHI)], axis=-1)  # fmt: skip
+    coef, *_ = np.linalg.lstsq(basis, values, rcond=None)
+    return coef
+
+
+def _ellipse(u, v):
+    """Centre, semi-axes (major, minor) and major-axis angle (degrees, from the u axis) of
+    the trace (u, v) with its drift removed: the centre is the constant term, the axes
+    those of the ellipse ``M (cos, sin)`` whose columns are the oscillation coefficients."""
+    cu, cv = _decompose(u), _decompose(v)
+    m = np.array([[cu[3], cu[4]], [cv[3], cv[4]]])
+    w, vec = np.linalg.eigh(m @ m.T)
+    major = vec[:, 1] * np.sign(vec[0, 1] if vec[0, 1] != 0 else 1.0)
+    return (
+        {
+            "centre_u": float(cu[0]),
+            "centre_v": float(cv[0]),
+            "semi_major": float(np.sqrt(w[1])),
+            "semi_minor": float(np.sqrt(max(w[0], 0.0))),
+            "major_axis_angle_deg": float(np.degrees(np.arctan2(major[1], major[0]))),
+        },
+        cu,
+        cv,
+    )
+
+
+def _result(item_id, computed, printed):
+    computed = {k: float(v) for k, v in computed.items()}
+    printed = {k: float(v) for k, v in printed.items()}
+    return {
+        "id": item_id,
+        "computed": computed,
+        "printed": printed,
+        "difference": {k: computed[k] - printed[k] for k in printed},
+    }
+
+
+def example_tau_xi():
+    """Eades V.5.2: radial thrust ``tau_xi = 1`` from a zero state (eqs. V.4, V.5, Fig. V.1).
+
+    Printed: the (xi, eta) ellipse centred at (tau_xi, 0) with semi-axes 2 tau_xi (along
+    eta) and tau_xi, drifting along eta at 2 |tau_xi|; the hodograph ellipse centred at
+    (0, -2 tau_xi), semi-axes 2 tau_xi and tau_xi, without drift.
+
+    Examples
+    --------
+    >>> out = example_tau_xi()
+    >>> max(abs(d) for d in out["difference"].values()) < 1e-9
+    True
+    """
+    s = _ejected([1.0, 0.0, 0.0])
+    traj, _, ceta = _ellipse(s[:, 0], s[:, 1])
+    hodo, cxp, cep = _ellipse(s[:, 3], s[:, 4])
+    computed = {
+        "trajectory_centre_xi": traj["centre_u"],
+        "trajectory_centre_eta": traj["centre_v"],
+        "trajectory_semi_major": traj["semi_major"],
+        "trajectory_semi_minor": traj["semi_minor"],
+        "eta_drift_rate": abs(ceta[1]),
+        "hodograph_centre_xi": hodo["centre_u"],
+        "hodograph_centre_eta": hodo["centre_v"],
+        "hodograph_semi_major": hodo["semi_major"],
+        "hodograph_semi_minor": hodo["semi_minor"],
+        "hodograph_drift": float(np.hypot(np.hypot(cxp[1], cxp[2]), np.hypot(cep[1], cep[2]))),
+    }
+    printed = {
+        "trajectory_centre_xi": 1.0, "trajectory_centre_eta": 0.0,
+        "trajectory_semi_major": 2.0, "trajectory_semi_minor": 1.0, "eta_drift_rate": 2.0,
+        "hodograph_centre_xi": 0.0, "hodograph_centre_eta": -2.0,
+        "hodograph_semi_major": 2.0, "hodograph_semi_minor": 1.0, "hodograph_drift": 0.0,
+    }  # fmt: skip
+    return _result("eades:example:V.5.2-tau-xi", computed, printed)
+
+
+def example_tau_eta():
+    """Eades V.5.3: along-track thrust ``tau_eta = 1`` from a zero state (eq. V.6, Fig. V.2).
+
+    Printed: a one-to-two displacement ellipse (drifting along xi at a fixed rate
+    "~ tau_eta" and accelerating along eta, no numbers given); the hodograph ellipse (V.6)
+    centred at (2 tau_eta, 0) with semi-axes 4 tau_eta (along eta') and 2 tau_eta.
+
+    Examples
+    --------
+    >>> out = example_tau_eta()
+    >>> max(abs(d) for d in out["difference"].values()) < 1e-9
+    True
+    """
+    s = _ejected([0.0, 1.0, 0.0])
+    traj, _, _ = _ellipse(s[:, 0], s[:, 1])
+    hodo, _, _ = _ellipse(s[:, 3], s[:, 4])
+    computed = {
+        "trajectory_axis_ratio": traj["semi_major"] / traj["semi_minor"],
+        "hodograph_centre_xi": hodo["centre_u"],
+        "hodograph_centre_eta": hodo["centre_v"],
+        "hodograph_semi_major": hodo["semi_major"],
+        "hodograph_semi_minor": hodo["semi_minor"],
+    }
+    printed = {
+        "trajectory_axis_ratio": 2.0, "hodograph_centre_xi": 2.0, "hodograph_centre_eta": 0.0,
+        "hodograph_semi_major": 4.0, "hodograph_semi_minor": 2.0,
+    }  # fmt: skip
+    return _result("eades:example:V.5.3-tau-eta", computed, printed)
+
+
+def example_tau_xi_eta():
+    """Eades V.5.4: thrusts ``tau_xi = tau_eta = 1`` from a zero state (eqs. V.7, Fig. V.3).
+
+    Printed: the displacement ellipse (V.7a) centred at (tau_xi, 4 tau_eta) with
+    semi-axes ``2 sqrt(tau_xi**2 + 4 tau_eta**2)`` and ``sqrt(...)``, drifting at
+    ``|xi|_drift = 2 |tau_eta|`` and ``|eta|_drift = 6 |tau_eta|``; the hodograph ellipse
+    (V.7b) centred at (2 tau_eta, -2 tau_xi), same semi-axes, drifting at
+    ``|eta'|_drift = 3 |tau_eta|``. The computed ``eta_drift`` is the magnitude of the
+    eta acceleration of the secular part, ``|d**2 eta_sec / d phi**2|`` (its rate is not
+    constant); it is 3, and no reading of the report's 6 has been found.
+
+    Examples
+    --------
+    >>> out = example_tau_xi_eta()
+    >>> round(out["difference"]["eta_drift"], 9)
+    -3.0
+    """
+    s = _ejected([1.0, 1.0, 0.0])
+    traj, cxi, ceta = _ellipse(s[:, 0], s[:, 1])
+    hodo, _, cep = _ellipse(s[:, 3], s[:, 4])
+    computed = {
+        "trajectory_centre_xi": traj["centre_u"],
+        "trajectory_centre_eta": traj["centre_v"],
+        "trajectory_semi_major": traj["semi_major"],
+        "trajectory_semi_minor": traj["semi_minor"],
+        "xi_drift": abs(cxi[1]),
+        "eta_drift": abs(2.0 * ceta[2]),
+        "hodograph_centre_xi": hodo["centre_u"],
+        "hodograph_centre_eta": hodo["centre_v"],
+        "hodograph_semi_major": hodo["semi_major"],
+        "hodograph_semi_minor": hodo["semi_minor"],
+        "hodograph_eta_drift": abs(cep[1]),
+    }
+    r = np.sqrt(5.0)
+    printed = {
+        "trajectory_centre_xi": 1.0, "trajectory_centre_eta": 4.0,
+        "trajectory_semi_major": 2.0 * r, "trajectory_semi_minor": r, "xi_drift": 2.0,
+        "eta_drift": 6.0, "hodograph_centre_xi": 2.0, "hodograph_centre_eta": -2.0,
+        "hodograph_semi_major": 2.0 * r, "hodograph_semi_minor": r,
+        "hodograph_eta_drift": 3.0,
+    }  # fmt: skip
+    return _result("eades:example:V.5.4-tau-xi-eta", computed, printed)
+
+
+def _line_fit(u, v):
+    """Slope of the line through the origin fitted to (u, v), and the largest distance of
+    the trace from it relative to the trace's size."""
+    slope = float(np.dot(u, v) / np.dot(u, u))
+    off = np.abs(v - slope * u) / np.sqrt(1.0 + slope**2)
+    return slope, float(off.max() / np.abs(np.hypot(u, v)).max())
+
+
+def example_tau_xi_zeta():
+    """Eades V.5.5: thrusts ``tau_xi = tau_zeta = 1`` from a zero state (eq. V.8a, Fig. V.4).
+
+    Printed: straight traces ``xi / tau_xi = zeta / tau_zeta`` and
+    ``xi' / tau_xi = zeta' / tau_zeta`` (slope 1, no scatter).
+
+    Examples
+    --------
+    >>> out = example_tau_xi_zeta()
+    >>> max(abs(d) for d in out["difference"].values()) < 1e-12
+    True
+    """
+    s = _ejected([1.0, 0.0, 1.0])
+    slope, off = _line_fit(s[:, 0], s[:, 2])
+    slope_h, off_h = _line_fit(s[:, 3], s[:, 5])
+    computed = {
+        "zeta_over_xi": slope,
+        "distance_from_line": off,
+        "zeta_rate_over_xi_rate": slope_h,
+        "hodograph_distance_from_line": off_h,
+    }
+    printed = {
+        "zeta_over_xi": 1.0, "distance_from_line": 0.0, "zeta_rate_over_xi_rate": 1.0,
+        "hodograph_distance_from_line": 0.0,
+    }  # fmt: skip
+    return _result("eades:example:V.5.5-tau-xi-zeta", computed, printed)
+
+
+def example_tau_eta_zeta():
+    """Eades V.5.6: thrusts ``tau_eta = tau_zeta = 1`` from a zero state (eqs. V.9b, V.9c,
+    Fig. V.5).
+
+    Printed: with the drift removed, the (eta', zeta') hodograph is the line
+    ``eta' / (4 tau_eta) = zeta' / tau_zeta`` (slope 1/4); the (xi', zeta') hodograph the
+    ellipse (V.9c) centred at (2 tau_eta, 0), semi-axes 2 tau_eta and tau_zeta (two to one).
+
+    Examples
+    --------
+    >>> out = example_tau_eta_zeta()
+    >>> max(abs(d) for d in out["difference"].values()) < 1e-9
+    True
+    """
+    s = _ejected([0.0, 1.0, 1.0])
+    cep = _decompose(s[:, 4])
+    eta_rate_osc = s[:, 4] - cep[0] - cep[1] * _EXAMPLE_PHI - cep[2] * _EXAMPLE_PHI**2
+    slope, off = _line_fit(eta_rate_osc, s[:, 5])
+    hodo, _, _ = _ellipse(s[:, 3], s[:, 5])
+    computed = {
+        "zeta_rate_over_eta_rate": slope,
+        "distance_from_line": off,
+        "hodograph_centre_xi": hodo["centre_u"],
+        "hodograph_centre_zeta": hodo["centre_v"],
+        "hodograph_semi_major": hodo["semi_major"],
+        "hodograph_semi_minor": hodo["semi_minor"],
+    }
+    printed = {
+        "zeta_rate_over_eta_rate": 0.25, "distance_from_line": 0.0,
+        "hodograph_centre_xi": 2.0, "hodograph_centre_zeta": 0.0,
+        "hodograph_semi_major": 2.0, "hodograph_semi_minor": 1.0,
+    }  # fmt: skip
+    return _result("eades:example:V.5.6-tau-eta-zeta", computed, printed)
+
+
+def example_tau_all():
+    """Eades V.5.7: thrusts ``tau_xi = tau_eta = tau_zeta = 1`` from a zero state
+    (eqs. V.10, V.11, Fig. V.6).
+
+    Printed: ``tan beta = zeta'(xi'_max) / xi'_max`` by eq. (V.11), ``1 / (2 sqrt 5 + 5)``
+    for unit thrusts, said to be the inclination of the hodograph's major axis; the
+    hodograph "a two-to-one ellipse"; and the (xi, zeta) trace (V.10),
+    ``xi = (tau_xi / tau_zeta) zeta + 2 tau_eta (1 - cos phi_T)``. Computed: ``tan beta``
+    at the numerically located maximum of xi'; the actual major-axis inclination and
+    axis ratio of the hodograph ellipse; the largest residual of the printed (V.10) and of
+    the corrected form with ``(phi_T - sin phi_T)``.
+
+    Examples
+    --------
+    >>> out = example_tau_all()
+    >>> abs(out["difference"]["tan_beta"]) < 1e-9
+    True
+    >>> round(out["computed"]["major_axis_angle_deg"], 2), round(out["printed"]["major_axis_angle_deg"], 2)
+    (13.28, 6.03)
+    """  # noqa: E501
+    s = _ejected([1.0, 1.0, 1.0])
+    # Refine the sampled maximum of xi' over the first revolution by a parabola through
+    # the three samples around it (error far below the 1e-9 of the comparison).
+    first = _EXAMPLE_PHI <= 2.0 * np.pi
+    i = int(np.argmax(s[first, 3]))
+    h = _EXAMPLE_PHI[1] - _EXAMPLE_PHI[0]
+    y0, y1, y2 = s[i - 1, 3], s[i, 3], s[i + 1, 3]
+    phi_max = _EXAMPLE_PHI[i] + 0.5 * h * (y0 - y2) / (y0 - 2.0 * y1 + y2)
+    at_max = thrusting_propagate(np.zeros(6), [1.0, 1.0, 1.0], phi_max, 1.0)
+    hodo, _, _ = _ellipse(s[:, 3], s[:, 5])
+    phi = _EXAMPLE_PHI
+    computed = {
+        "tan_beta": at_max[5] / at_max[3],
+        "major_axis_angle_deg": hodo["major_axis_angle_deg"],
+        "axis_ratio": hodo["semi_major"] / hodo["semi_minor"],
+        "v10_residual": np.abs(s[:, 0] - s[:, 2] - 2.0 * (1.0 - np.cos(phi))).max(),
+        "v10_corrected_residual": np.abs(s[:, 0] - s[:, 2] - 2.0 * (phi - np.sin(phi))).max(),
+    }
+    tan_beta = 1.0 / (2.0 * np.sqrt(5.0) + 5.0)
+    printed = {
+        "tan_beta": tan_beta,
+        "major_axis_angle_deg": np.degrees(np.arctan(tan_beta)),
+        "axis_ratio": 2.0,
+        "v10_residual": 0.0,
+        "v10_corrected_residual": 0.0,
+    }
+    return _result("eades:example:V.5.7-tau-all", computed, printed)

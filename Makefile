@@ -6,8 +6,9 @@ VENV := .venv
 PY := $(VENV)/bin/python
 BUILD := book/_build
 STAMP := $(VENV)/.installed
-# pip prints one line per local index folder it skips; they say nothing useful
-QUIET_PIP := grep -v "is ignored: it is neither a file nor a directory" || true
+# pip prints one line per local index folder it skips; they say nothing useful. (sed, not
+# grep -v: it succeeds on empty input, so that pipefail still reports a failing pip.)
+QUIET_PIP := sed "/is ignored: it is neither a file nor a directory/d"
 
 .PHONY: help venv book figures test lint unit book-tests browser bench expect lab clean
 

@@ -118,25 +118,27 @@ def cw_state_transition(n, t):
     c, s = np.cos(tau), np.sin(tau)
     # 1 - cos(nt) without the cancellation that loses it for small nt.
     one_minus_c = 2.0 * np.sin(0.5 * tau) ** 2
-    phi = np.zeros(tau.shape + (6, 6))
-    phi[..., 0, 0] = 4.0 - 3.0 * c
-    phi[..., 0, 3] = s / n
-    phi[..., 0, 4] = 2.0 * one_minus_c / n
-    phi[..., 1, 0] = 6.0 * (s - tau)
-    phi[..., 1, 1] = 1.0
-    phi[..., 1, 3] = -2.0 * one_minus_c / n
-    phi[..., 1, 4] = (4.0 * s - 3.0 * tau) / n
-    phi[..., 2, 2] = c
-    phi[..., 2, 5] = s / n
-    phi[..., 3, 0] = 3.0 * n * s
-    phi[..., 3, 3] = c
-    phi[..., 3, 4] = 2.0 * s
-    phi[..., 4, 0] = -6.0 * n * one_minus_c
-    phi[..., 4, 3] = -2.0 * s
-    phi[..., 4, 4] = 4.0 * c - 3.0
-    phi[..., 5, 2] = -n * s
-    phi[..., 5, 5] = c
-    return phi
+    # Built with the matrix axes first, so that each entry is one contiguous write, then
+    # viewed with them last.
+    phi = np.zeros((6, 6) + tau.shape)
+    phi[0, 0] = 4.0 - 3.0 * c
+    phi[0, 3] = s / n
+    phi[0, 4] = 2.0 * one_minus_c / n
+    phi[1, 0] = 6.0 * (s - tau)
+    phi[1, 1] = 1.0
+    phi[1, 3] = -2.0 * one_minus_c / n
+    phi[1, 4] = (4.0 * s - 3.0 * tau) / n
+    phi[2, 2] = c
+    phi[2, 5] = s / n
+    phi[3, 0] = 3.0 * n * s
+    phi[3, 3] = c
+    phi[3, 4] = 2.0 * s
+    phi[4, 0] = -6.0 * n * one_minus_c
+    phi[4, 3] = -2.0 * s
+    phi[4, 4] = 4.0 * c - 3.0
+    phi[5, 2] = -n * s
+    phi[5, 5] = c
+    return np.moveaxis(phi, (0, 1), (-2, -1))
 
 
 def cw_propagate(state0, t, n):

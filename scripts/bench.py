@@ -1,8 +1,10 @@
-"""Figures of merit of the book build: `make bench`.
+"""Figures of merit: `make bench`.
 
 Builds a copy of the book in a temporary folder (the real build is left alone) and prints
 the clean build time, the no-change rebuild time, the time to rebuild after one chapter's
-code changed, and each chapter's execution time, against the project's targets.
+code changed, each chapter's execution time, and the time the Culp Fig. 16-20 family took
+inside its chapter, against the project's targets; then times the propagation of 10^6
+relative states with the library against a plain-Python loop over the same states.
 """
 
 import os
@@ -18,7 +20,61 @@ from jupyter_cache import get_cache
 
 ROOT = Path(__file__).resolve().parents[1]
 JB = Path(sys.executable).with_name("jupyter-book")
-TARGETS = {"no-change rebuild": 20.0, "chapter execution": 60.0}
+TARGETS = {
+    "no-change rebuild": 20.0,
+    "chapter execution": 60.0,
+    "Culp Fig. 16-20 family": 30.0,
+    "cw_propagate, 10^6 states": 0.5,
+}
+
+
+def glued(cache, chapter, name):
+    """A number a chapter glued, read from its executed notebook in the cache."""
+    for record in cache.list_cache_records():
+        if record.uri.endswith(chapter):
+            nb = cache.get_cache_bundle(record.pk).nb
+            for cell in nb.cells:
+                for out in cell.get("outputs", []):
+                    if out.get("metadata", {}).get("scrapbook", {}).get("name") == name:
+                        # glue stores the value under a papermill-record MIME type
+                        text = next(v for k, v in out["data"].items() if k.endswith("text/plain"))
+                        return float(text)
+    return None
+
+
+def propagation(n_states=10**6, n_loop=10**5):
+    """Seconds for cw_propagate on n_states states, and a plain-Python loop (scaled)."""
+    import math
+
+    import numpy as np
+
+    from hodolib.relative_motion import cw_propagate
+
+    rng = np.random.default_rng(1972)
+    states = rng.normal(size=(n_states, 6))
+    times = rng.uniform(0, 10, n_states)
+    start = time.perf_counter()
+    cw_propagate(states, times, 1.0)
+    vectorised = time.perf_counter() - start
+
+    def one(x, y, z, vx, vy, vz, t):  # the CW solution written out, one state at a time
+        s, c = math.sin(t), math.cos(t)
+        return (
+            (4 - 3 * c) * x + s * vx + 2 * (1 - c) * vy,
+            6 * (s - t) * x + y + 2 * (c - 1) * vx + (4 * s - 3 * t) * vy,
+            c * z + s * vz,
+            3 * s * x + c * vx + 2 * s * vy,
+            6 * (c - 1) * x - 2 * s * vx + (4 * c - 3) * vy,
+            -s * z + c * vz,
+        )
+
+    rows = states[:n_loop].tolist()
+    ts = times[:n_loop].tolist()
+    start = time.perf_counter()
+    for row, t in zip(rows, ts, strict=True):
+        one(*row, t)
+    loop = (time.perf_counter() - start) * n_states / n_loop
+    return vectorised, loop
 
 
 def build(book, env):
@@ -78,6 +134,7 @@ def main():
             (Path(r.uri).relative_to(book).as_posix(), r.data.get("execution_seconds", 0.0))
             for r in cache.list_cache_records()
         )
+        family = glued(cache, "culp/03a-results.md", "t_family")
     width = max(len(name) for name, _ in rows + chapters) + 2
     failed = False
     print(f"{'build':{width}s} seconds")
@@ -92,6 +149,21 @@ def main():
         ok = seconds < TARGETS["chapter execution"]
         failed |= not ok
         print(f"{name:{width}s} {seconds:7.1f}{'' if ok else '  MISSED'}")
+    print()
+    measured = [("Culp Fig. 16-20 family", family)]
+    vectorised, loop = propagation()
+    measured += [("cw_propagate, 10^6 states", vectorised), ("plain-Python loop, 10^6", loop)]
+    for name, seconds in measured:
+        if seconds is None:
+            print(f"{name:{width}s}     n/a  (not found in the executed chapter)")
+            failed = True
+            continue
+        target = TARGETS.get(name)
+        ok = target is None or seconds < target
+        failed |= not ok
+        note = "" if target is None else f"  (target < {target:g} s: {'ok' if ok else 'MISSED'})"
+        print(f"{name:{width}s} {seconds:7.2f}{note}")
+    print(f"{'speed-up of the library':{width}s} {loop / vectorised:7.0f}x")
     sys.exit(1 if failed else 0)
 
 

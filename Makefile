@@ -47,8 +47,8 @@ figures: book
 	@echo "Figures: $(abspath figures)"
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check hodolib tests
-	$(VENV)/bin/ruff format --check hodolib tests
+	$(VENV)/bin/ruff check hodolib tests scripts
+	$(VENV)/bin/ruff format --check hodolib tests scripts
 
 unit: $(STAMP)
 	$(PY) -m pytest -q -m "not book and not browser"

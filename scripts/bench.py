@@ -43,7 +43,8 @@ def glued(cache, chapter, name):
 
 
 def propagation(n_states=10**6, n_loop=10**5):
-    """Seconds for cw_propagate on n_states states, and a plain-Python loop (scaled)."""
+    """Seconds for cw_propagate on n_states states, and for a plain-Python loop over the same
+    states (timed on n_loop of them and scaled); best of three runs each."""
     import math
 
     import numpy as np
@@ -53,9 +54,14 @@ def propagation(n_states=10**6, n_loop=10**5):
     rng = np.random.default_rng(1972)
     states = rng.normal(size=(n_states, 6))
     times = rng.uniform(0, 10, n_states)
-    start = time.perf_counter()
-    cw_propagate(states, times, 1.0)
-    vectorised = time.perf_counter() - start
+    # best of three after a warm-up call: the first call pays for page faults of the
+    # 288 MB of matrices, not for the computation
+    cw_propagate(states[:1000], times[:1000], 1.0)
+    vectorised = float("inf")
+    for _ in range(3):
+        start = time.perf_counter()
+        cw_propagate(states, times, 1.0)
+        vectorised = min(vectorised, time.perf_counter() - start)
 
     def one(x, y, z, vx, vy, vz, t):  # the CW solution written out, one state at a time
         s, c = math.sin(t), math.cos(t)
@@ -70,10 +76,12 @@ def propagation(n_states=10**6, n_loop=10**5):
 
     rows = states[:n_loop].tolist()
     ts = times[:n_loop].tolist()
-    start = time.perf_counter()
-    for row, t in zip(rows, ts, strict=True):
-        one(*row, t)
-    loop = (time.perf_counter() - start) * n_states / n_loop
+    loop = float("inf")
+    for _ in range(3):
+        start = time.perf_counter()
+        for row, t in zip(rows, ts, strict=True):
+            one(*row, t)
+        loop = min(loop, (time.perf_counter() - start) * n_states / n_loop)
     return vectorised, loop
 
 
@@ -130,10 +138,11 @@ def main():
         changed = change_one_chapter(book)
         rows.append((f"one chapter changed ({changed})", build(book, env)))
         cache = get_cache(book / "_build" / ".jupyter_cache")
-        chapters = sorted(
-            (Path(r.uri).relative_to(book).as_posix(), r.data.get("execution_seconds", 0.0))
-            for r in cache.list_cache_records()
-        )
+        # the latest execution of each chapter (a changed chapter has two records)
+        latest = {}
+        for r in sorted(cache.list_cache_records(), key=lambda r: r.pk):
+            latest[Path(r.uri).relative_to(book).as_posix()] = r.data.get("execution_seconds")
+        chapters = sorted(latest.items())
         family = glued(cache, "culp/03a-results.md", "t_family")
     width = max(len(name) for name, _ in rows + chapters) + 2
     failed = False

@@ -31,14 +31,14 @@ venv: $(STAMP)
 
 # The execution cache knows the chapters' code, not the library's: a changed library
 # re-executes every chapter (and re-reads every page, so that Sphinx asks the cache).
-$(BUILD)/.library-stamp: $(wildcard hodolib/*.py hodolib/catalog/*.csv) | $(STAMP)
+$(BUILD)/.library-stamp: $(shell find hodolib -name "*.py" -o -name "*.csv") | $(STAMP)
 	rm -rf $(BUILD)/.jupyter_cache $(BUILD)/.doctrees
 	mkdir -p $(BUILD)
 	touch $@
 
 book: $(STAMP) $(BUILD)/.library-stamp
 	$(VENV)/bin/jupyter-book build book -W -n --keep-going
-	$(PY) -m hodolib.ledger $(BUILD)/ledger.json
+	$(PY) -m hodolib.edition.ledger $(BUILD)/ledger.json
 	@echo "The book: $(abspath $(BUILD)/html/index.html)"
 
 figures: book
@@ -65,7 +65,7 @@ bench: $(STAMP)
 	$(PY) scripts/bench.py
 
 expect: $(STAMP)
-	$(PY) -m hodolib.ledger $(BUILD)/ledger.json --write-expectation tests/ledger_expected.json
+	$(PY) -m hodolib.edition.ledger $(BUILD)/ledger.json --write-expectation tests/ledger_expected.json
 
 lab: $(STAMP)
 	$(VENV)/bin/jupyter lab book

@@ -47,7 +47,7 @@ sphinx:
       - sphinx_design
       - sphinx_book_theme
       - sphinxcontrib.bibtex
-      - hodolib.sphinxext
+      - hodolib.edition.sphinxext
       - sphinx.ext.autodoc
       - sphinx.ext.napoleon
     html_theme_options:

@@ -49,7 +49,7 @@ def propagation(n_states=10**6, n_loop=10**5):
 
     import numpy as np
 
-    from hodolib.relative_motion import cw_propagate
+    from hodolib.relative.motion import cw_propagate
 
     rng = np.random.default_rng(1972)
     states = rng.normal(size=(n_states, 6))

@@ -8,7 +8,7 @@ import pytest
 import yaml
 
 from conftest import BUILD, LEDGER, ROOT
-from hodolib.ledger import STATUS_RANK, catalogue
+from hodolib.edition.ledger import STATUS_RANK, catalogue
 
 pytestmark = pytest.mark.book
 

@@ -12,7 +12,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy.optimize import minimize_scalar
 
-from hodolib import configuration_space as cs
+from hodolib.busemann import configuration_space as cs
 
 # Intersection search: samples along the curve, then bounded refinement of the extremes.
 N_SAMPLES = 721

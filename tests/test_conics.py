@@ -1,4 +1,4 @@
-"""Tests of hodolib.conics: conic invariants, anomaly conversions, Kepler solvers,
+"""Tests of hodolib.twobody.conics: conic invariants, anomaly conversions, Kepler solvers,
 elements <-> state and analytic propagation.
 
 Tolerances are stated in units of the double-precision machine epsilon EPS and scaled by
@@ -13,7 +13,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hodolib import conics
+from hodolib.twobody import conics
 
 EPS = np.finfo(float).eps
 TAU = 2.0 * np.pi

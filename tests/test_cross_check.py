@@ -17,8 +17,8 @@ from beyond.frames.frames import HillFrame  # noqa: E402
 from beyond.orbits import StateVector  # noqa: E402
 from beyond.propagators.rpo.cw import ClohessyWiltshire  # noqa: E402
 
-from hodolib.relative_motion import cw_propagate  # noqa: E402
-from hodolib.thrusting import thrusting_propagate  # noqa: E402
+from hodolib.relative.motion import cw_propagate  # noqa: E402
+from hodolib.relative.thrusting import thrusting_propagate  # noqa: E402
 
 EPOCH = Date(2020, 1, 1)
 # Both evaluate the same closed form in double precision: agreement to round-off, relative

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from hodolib import examples
-from hodolib import multiple_impulse as mi
+from hodolib.busemann import multiple_impulse as mi
 
 SAMPLE = "culp:example:sample-maneuver"
 

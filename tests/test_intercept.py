@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from hodolib import intercept as ic
-from hodolib import relative_motion as rm
+from hodolib.relative import intercept as ic
+from hodolib.relative import motion as rm
 
 RNG = np.random.default_rng(72)
 

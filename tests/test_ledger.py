@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from hodolib.ledger import REPORTS, STATUS_RANK, build_ledger, catalogue
+from hodolib.edition.ledger import REPORTS, STATUS_RANK, build_ledger, catalogue
 
 SHARED = Path(__file__).resolve().parents[2] / "shared" / "catalog"
 KINDS = {"sec", "eq", "fig", "table", "example"}

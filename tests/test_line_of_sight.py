@@ -1,10 +1,10 @@
-"""Tests of hodolib.line_of_sight against angles measured between position vectors."""
+"""Tests of hodolib.relative.line_of_sight against angles measured between position vectors."""
 
 import numpy as np
 import pytest
 
-from hodolib import line_of_sight as los
-from hodolib import shell_coordinates as sc
+from hodolib.relative import line_of_sight as los
+from hodolib.relative import shell_coordinates as sc
 
 
 def positions(xi, eta, phi_T=0.7):

@@ -5,7 +5,8 @@ import time
 import numpy as np
 import pytest
 
-from hodolib import conics, metric_body
+from hodolib.busemann import metric_body
+from hodolib.twobody import conics
 
 EPS = np.finfo(float).eps
 RNG = np.random.default_rng(20260613)

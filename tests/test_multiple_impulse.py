@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
-from hodolib import configuration_space, conics, orbit_variation
-from hodolib import multiple_impulse as mi
-from hodolib import necessary_condition as nc
+from hodolib.busemann import configuration_space, orbit_variation
+from hodolib.busemann import multiple_impulse as mi
+from hodolib.busemann import necessary_condition as nc
+from hodolib.twobody import conics
 
 E_SET = [1e-6, 0.05, 0.3, 0.6, 0.9, 0.99]
 

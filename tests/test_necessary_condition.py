@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
-from hodolib import conics, metric_body
-from hodolib import necessary_condition as nc
+from hodolib.busemann import metric_body
+from hodolib.busemann import necessary_condition as nc
+from hodolib.twobody import conics
 
 RNG = np.random.default_rng(19660715)
 

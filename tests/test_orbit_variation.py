@@ -5,8 +5,9 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from hodolib import configuration_space, conics, metric_body
-from hodolib import orbit_variation as ov
+from hodolib.busemann import configuration_space, metric_body
+from hodolib.busemann import orbit_variation as ov
+from hodolib.twobody import conics
 
 E_SET = np.array([0.05, 0.3, 0.6, 0.9])
 THETA_SET = np.radians([0.0, 45.0, 120.0, 180.0, 300.0])

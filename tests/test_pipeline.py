@@ -31,7 +31,7 @@ kernelspec:
 
 ```{{code-cell}} ipython3
 import sympy as sp
-from hodolib import verify as V
+from hodolib.edition import verify as V
 x = sp.symbols("x", positive=True)
 V.transcribe("culp:eq:2", sp.Eq(x, x), definition=True)
 V.check("culp:eq:2", [1.0], [{reference}], rtol=1e-12, against="a stand-in computation")

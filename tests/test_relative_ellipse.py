@@ -1,8 +1,8 @@
 import numpy as np
 import pytest
 
-from hodolib import relative_ellipse as re
-from hodolib import relative_motion as rm
+from hodolib.relative import ellipse as re
+from hodolib.relative import motion as rm
 
 rng = np.random.default_rng(72)
 STATES = rng.normal(scale=1e-3, size=(7, 6))
@@ -13,7 +13,7 @@ def test_position_and_hodograph_match_the_state_transition_matrix():
     # The ellipse form and the STM of relative_motion share no code: agreement to rounding.
     linear = rm.cw_propagate(STATES, PHI[:, None], 1.0)
     pos = re.relative_ellipse_position(STATES, PHI[:, None])
-    vel = re.hodograph_velocity(STATES, PHI[:, None])
+    vel = re.relative_velocity(STATES, PHI[:, None])
     assert pos.shape == vel.shape == (41, 7, 2)
     np.testing.assert_allclose(pos, linear[..., [0, 1]], rtol=0, atol=1e-16)
     np.testing.assert_allclose(vel, linear[..., [3, 4]], rtol=0, atol=1e-16)
@@ -31,7 +31,7 @@ def test_implicit_ellipse_and_eccentricity():
 
 def test_drift_is_the_hodograph_centre_and_minus_three_halves_xi_c():
     drift = re.along_track_drift(STATES)
-    np.testing.assert_allclose(re.hodograph_centre(STATES)[:, 1], drift, atol=1e-18)
+    np.testing.assert_allclose(re.relative_velocity_centre(STATES)[:, 1], drift, atol=1e-18)
     np.testing.assert_allclose(drift, -1.5 * re.ellipse_centre(STATES)[:, 0], atol=1e-18)
     # One revolution of the STM moves the state along the track by 2 pi eta_drift.
     linear = rm.cw_propagate(STATES, 2 * np.pi, 1.0)
@@ -63,7 +63,7 @@ def test_loop_ratio_decides_whether_the_along_track_rate_reverses():
     ratio = re.loop_ratio(states)
     np.testing.assert_allclose(ratio[:3], [1.0, 4 / 3, 2 / 3])
     assert np.isinf(ratio[3])
-    eta_rate = re.hodograph_velocity(states[:3], np.linspace(0, 2 * np.pi, 2001)[:, None])[..., 1]
+    eta_rate = re.relative_velocity(states[:3], np.linspace(0, 2 * np.pi, 2001)[:, None])[..., 1]
     reverses = (eta_rate.max(axis=0) > 1e-9) & (eta_rate.min(axis=0) < -1e-9)
     assert list(reverses) == [False, True, False]
 

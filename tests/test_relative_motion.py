@@ -1,4 +1,4 @@
-"""Tests of hodolib.relative_motion: the Clohessy-Wiltshire state-transition matrix, its
+"""Tests of hodolib.relative.motion: the Clohessy-Wiltshire state-transition matrix, its
 inverse use for intercept, and the exact nonlinear reference.
 
 The references share no algebra with the closed-form matrix: the system matrix of
@@ -21,8 +21,7 @@ from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 from scipy.optimize import brentq
 
-from hodolib import conics
-from hodolib.relative_motion import (
+from hodolib.relative.motion import (
     SINGULAR_TRANSFER_RCOND,
     cw_intercept_velocity,
     cw_propagate,
@@ -35,6 +34,7 @@ from hodolib.relative_motion import (
     rotating_frame,
     rotating_to_inertial,
 )
+from hodolib.twobody import conics
 
 TAU = 2.0 * np.pi
 

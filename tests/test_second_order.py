@@ -1,11 +1,11 @@
-"""Tests of hodolib.second_order: the closed-form second-order correction of Eades's
+"""Tests of hodolib.relative.second_order: the closed-form second-order correction of Eades's
 Appendix E against numerical integration of its equations and against the exact motion."""
 
 import numpy as np
 import pytest
 
-from hodolib import relative_motion as rm
-from hodolib import second_order as so
+from hodolib.relative import motion as rm
+from hodolib.relative import second_order as so
 
 RNG = np.random.default_rng(72)
 #: Unit-size dimensionless states: radial, along-track, drift-free, out-of-plane, random.

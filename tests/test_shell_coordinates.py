@@ -1,4 +1,4 @@
-"""Tests of hodolib.shell_coordinates: conversions, exact and linear shell motion, the
+"""Tests of hodolib.relative.shell_coordinates: conversions, exact and linear shell motion, the
 modified solution, the first integrals."""
 
 import numpy as np
@@ -7,8 +7,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
-from hodolib import relative_motion as rm
-from hodolib import shell_coordinates as sc
+from hodolib.relative import motion as rm
+from hodolib.relative import shell_coordinates as sc
 
 PHI = np.linspace(0.0, 2 * np.pi, 21)
 

@@ -1,4 +1,4 @@
-"""Tests of hodolib.thrusting: the constant-thrust linear solution against the matrix
+"""Tests of hodolib.relative.thrusting: the constant-thrust linear solution against the matrix
 exponential of the thrusting equations (D.1), the intercept thrust against propagation,
 and the linear solution against the exact thrusting motion (second order)."""
 
@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from scipy.linalg import expm
 
-from hodolib import relative_motion as rm
-from hodolib import thrusting as th
+from hodolib.relative import motion as rm
+from hodolib.relative import thrusting as th
 
 
 def augmented_exponential(n, t):

@@ -1,5 +1,5 @@
-"""Tests of hodolib.twobody, the numerical reference, and of its agreement with the
-analytic propagator hodolib.conics.propagate_kepler.
+"""Tests of hodolib.twobody.integrator, the numerical reference, and of its agreement with the
+analytic propagator hodolib.twobody.conics.propagate_kepler.
 
 Agreement tolerance. DOP853 at rtol = atol = 1e-12 keeps the local error per step near
 1e-12 relative; over the ~10**3 steps of an orbit the global error grows, chiefly along
@@ -17,8 +17,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hodolib import conics
-from hodolib.twobody import integrate_two_body, two_body_acceleration
+from hodolib.twobody import conics
+from hodolib.twobody.integrator import integrate_two_body, two_body_acceleration
 
 TAU = 2.0 * np.pi
 EPS = np.finfo(float).eps
@@ -126,7 +126,7 @@ def test_high_eccentricity_needs_a_looser_tolerance():
 
 
 def test_integrals_conserved_over_ten_orbits():
-    # Energy and angular momentum computed here directly, not through hodolib.conics.
+    # Energy and angular momentum computed here directly, not through hodolib.twobody.conics.
     r0, v0 = np.array([1.0, 0.1, 0.0]), np.array([0.0, 1.1, 0.2])
     t = np.linspace(0.0, 10 * TAU * 2.0, 40)
     r, v = integrate_two_body(r0, v0, t)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from hodolib import verify as V
+from hodolib.edition import verify as V
 
 x, y = sp.symbols("x y", positive=True)
 

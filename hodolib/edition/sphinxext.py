@@ -5,7 +5,7 @@
   turns the record of each output into a :class:`record_node`, which is collected from the
   doctree, kept in the Sphinx environment (pickled between builds, so an unchanged chapter
   keeps its records) and removed, so that the reader sees the output's visible form.
-- After the build, ``_build/ledger.json`` is written (:func:`hodolib.ledger.build_ledger`).
+- After the build, ``_build/ledger.json`` is written (:func:`hodolib.edition.ledger.build_ledger`).
 - The directives ``verification-ledger`` and ``errata-list`` are placeholders, filled in when
   the pages are written, after every chapter has been read; those two pages are re-read on
   every build so that they always show the current ledger.
@@ -24,8 +24,8 @@ from sphinx.errors import ExtensionError
 from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective
 
-from hodolib.ledger import REPORTS, build_ledger, write_ledger
-from hodolib.verify import RECORD_MIME
+from hodolib.edition.ledger import REPORTS, build_ledger, write_ledger
+from hodolib.edition.verify import RECORD_MIME
 
 logger = logging.getLogger(__name__)
 

@@ -13,7 +13,7 @@ plane. Eades's shell coordinates of I relative to T (eq. B.1) are
     (``s > 0``: the interceptor is ahead).
 
 A *shell state* is ``(rho, s, rho dot, s dot)``, shape (..., 4). The matching planar
-Cartesian state is ``(x, y, x dot, y dot)`` of :mod:`hodolib.relative_motion` (x radial
+Cartesian state is ``(x, y, x dot, y dot)`` of :mod:`hodolib.relative.motion` (x radial
 out, y along-track ahead, rates seen in the rotating frame): ``state[..., [0, 1, 3, 4]]``
 of a relative state whose ``z`` and ``z dot`` vanish. Both conversions are homogeneous of
 degree one in ``(r_T, lengths)``, so the same functions convert Eades's dimensionless
@@ -30,7 +30,7 @@ not degraded by a large along-track separation, where the Cartesian one is.
 
 import numpy as np
 
-from hodolib.validation import finite, positive, vectors
+from hodolib.twobody.validation import finite, positive, vectors
 
 __all__ = [
     "cartesian_to_shell",

@@ -1,7 +1,7 @@
 """Culp's variation of elements: how a finite impulse of fixed direction moves an orbit.
 
 An impulse applied at one position of an elliptic orbit moves its point through Busemann's
-configuration space (:mod:`hodolib.configuration_space`) along an arc. Culp (1966, II.f)
+configuration space (:mod:`hodolib.busemann.configuration_space`) along an arc. Culp (1966, II.f)
 follows the arc with rate equations for the major axis ℓ, the eccentricity e and the true
 anomaly θ of the impulse point, with respect to the dimensionless speed increment
 ``u = v (L/μ)^(1/2)`` of his eq. (39) (``L`` a reference length, the unit in which ℓ is
@@ -19,7 +19,7 @@ horizontal, ``ψ* = ψ + γ`` (52), while its angle ψ from the velocity changes
 flight-path angle γ (50); δ, the position seen from the vacant focus, follows from θ and e
 by (48)-(49).
 
-Conventions are those of :mod:`hodolib.metric_body`: counterclockwise motion, angles in
+Conventions are those of :mod:`hodolib.busemann.metric_body`: counterclockwise motion, angles in
 radians, ψ* measured from the local horizontal (the direction of motion) toward the
 outward radial, so ψ* = π/2 is radially outward. Lengths and ``mu`` are in one consistent
 set of units; the rates and ``u`` are dimensionless.
@@ -35,8 +35,8 @@ from typing import NamedTuple
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from hodolib import conics
-from hodolib.validation import finite, in_range, positive
+from hodolib.twobody import conics
+from hodolib.twobody.validation import finite, in_range, positive
 
 __all__ = [
     "ElementRates",
@@ -303,10 +303,10 @@ def _checked_impulse(e0, ell0, theta0, psi_star, delta_u, beta0, length_unit):
 def impulse_exact(e0, ell0, theta0, psi_star, delta_u, *, beta0=0.0, length_unit=1.0, mu=1.0):
     """The orbit after a finite impulse added at once to the state vector.
 
-    The state at θ0 comes from the conic (:func:`hodolib.conics.elements_to_state`); the
+    The state at θ0 comes from the conic (:func:`hodolib.twobody.conics.elements_to_state`); the
     velocity change ``Δv = Δu (μ/L)^(1/2)`` along ``sin ψ* r̂ + cos ψ* ĥ`` (r̂ radial, ĥ
     the local horizontal in the direction of motion) is added, and the new elements come
-    from :func:`hodolib.conics.state_to_elements`. Nothing is linearised or integrated:
+    from :func:`hodolib.twobody.conics.state_to_elements`. Nothing is linearised or integrated:
     since the position and ψ* are fixed, this is exactly the finite impulse that the rate
     equations of :func:`integrate_impulse` describe.
 

@@ -28,8 +28,8 @@ that unit (canonical units, ``mu = 1``, unless stated).
 
 import numpy as np
 
-from hodolib import conics
-from hodolib.validation import finite, in_range, positive, vectors
+from hodolib.twobody import conics
+from hodolib.twobody.validation import finite, in_range, positive, vectors
 
 
 def orbit_point(r, v, mu=1.0):

@@ -1,7 +1,7 @@
 """Ejected objects, two-impulse intercept and rendezvous, and the small-arc approximation
 (Eades 1972, Chapter III).
 
-Frame, signs and the dimensionless variables are those of :mod:`hodolib.relative_motion`:
+Frame, signs and the dimensionless variables are those of :mod:`hodolib.relative.motion`:
 ``x`` radial out, ``y`` along-track ahead, ``z`` along the orbit normal, interceptor minus
 target, about a circular target orbit of radius ``r_T`` and mean motion ``n =
 phi_T dot``. Dimensionless lengths are ``(xi, eta, zeta) = (x, y, z) / r_T``, rates
@@ -27,8 +27,8 @@ import functools
 
 import numpy as np
 
-from hodolib import relative_motion as rm
-from hodolib.validation import finite, positive, vectors
+from hodolib.relative import motion as rm
+from hodolib.twobody.validation import finite, positive, vectors
 
 __all__ = [
     "ejected_object_state",
@@ -115,7 +115,7 @@ def intercept_velocity(r0, t_star, n):
     (Eades's eqs. III.20, III.21, the linear solution).
 
     Solves ``Phi_rr(t*) r0 + Phi_rv(t*) v0* = 0`` for ``v0* = (x dot_0*, y dot_0*,
-    z dot_0*)``: :func:`hodolib.relative_motion.cw_intercept_velocity` with the target's
+    z dot_0*)``: :func:`hodolib.relative.motion.cw_intercept_velocity` with the target's
     position as the end point. With ``n = 1`` and ``r0`` in units of ``r_T`` it is the
     dimensionless (III.20), ``(xi'_0*, eta'_0*, zeta'_0*)`` at ``phi_T* = t*``.
 
@@ -541,7 +541,7 @@ def _interceptor_true_anomaly(e):
 def _table_case(r_T, e, t_star):
     """Relative state (m, m/s) at t = 0 of an interceptor of eccentricity e that meets the
     circular target at t*, on the target's circle; and the interceptor's arc (deg)."""
-    from hodolib import conics
+    from hodolib.twobody import conics
 
     nu = _interceptor_true_anomaly(e)
     p = r_T * (1.0 + e * np.cos(nu))

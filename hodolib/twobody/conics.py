@@ -37,7 +37,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from hodolib.validation import finite, in_range, positive, vectors
+from hodolib.twobody.validation import finite, in_range, positive, vectors
 
 __all__ = [
     "Elements",

@@ -2,7 +2,7 @@
 
 The equations of motion ``r'' = -mu r / |r|**3`` (plus an optional perturbing acceleration)
 are integrated with scipy's DOP853 at tight tolerances. This module deliberately shares
-no algebra with :mod:`hodolib.conics` -- no conic, anomaly or Kepler's equation -- so that
+no algebra with :mod:`hodolib.twobody.conics` -- no conic, anomaly or Kepler's equation -- so that
 agreement between the two is evidence that both are right.
 
 Units are any consistent set; ``mu`` defaults to 1.0 (canonical units). States are
@@ -12,7 +12,7 @@ planar, shape (..., 2), or spatial, shape (..., 3).
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from hodolib.validation import finite, positive, vectors
+from hodolib.twobody.validation import finite, positive, vectors
 
 __all__ = ["integrate_two_body", "two_body_acceleration"]
 

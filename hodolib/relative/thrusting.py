@@ -2,7 +2,7 @@
 (Eades 1972, Appendix D and Chapter V), its intercept thrust, and the exact motion it
 approximates.
 
-Frame and conventions are those of :mod:`hodolib.relative_motion` (Eades's Appendix A):
+Frame and conventions are those of :mod:`hodolib.relative.motion` (Eades's Appendix A):
 ``x`` radial outward, ``y`` along-track ahead, ``z`` along the target's orbit normal,
 interceptor minus target, rates seen in the rotating frame. The interceptor carries a
 constant *specific thrust* ``T = (T_x, T_y, T_z) = F / m_I`` (force per unit mass, an
@@ -17,7 +17,7 @@ linear in the initial state and in the thrust,
     state(t) = Phi(t) state(0) + Gamma(t) T,
 
 ``Phi`` the coasting state-transition matrix of
-:func:`hodolib.relative_motion.cw_state_transition` and ``Gamma`` the 6 x 3 forced
+:func:`hodolib.relative.motion.cw_state_transition` and ``Gamma`` the 6 x 3 forced
 response of :func:`thrust_response_matrix` (the thrust coefficients of eq. D.11 and of
 its derivative). Eades's dimensionless thrust (eq. D.9) is ``tau = T / (r_T n**2)``, the
 thrust over the target's centripetal acceleration (:func:`dimensionless_thrust`); with
@@ -30,15 +30,15 @@ target's rotating axes; it shares no algebra with the linear solution.
 
 import numpy as np
 
-from hodolib.relative_motion import (
+from hodolib.relative.motion import (
     SINGULAR_TRANSFER_RCOND,
     cw_state_transition,
     inertial_to_rotating,
     rotating_frame,
     rotating_to_inertial,
 )
-from hodolib.twobody import integrate_two_body
-from hodolib.validation import finite, positive, vectors
+from hodolib.twobody.integrator import integrate_two_body
+from hodolib.twobody.validation import finite, positive, vectors
 
 __all__ = [
     "dimensional_thrust",
@@ -135,7 +135,7 @@ def thrusting_propagate(state0, thrust, t, n):
     """Relative states under a constant thrust, by the linear solution (eqs. D.8, D.10).
 
     ``state(t) = Phi(t) @ state0 + Gamma(t) @ thrust``: the coasting motion of
-    :func:`hodolib.relative_motion.cw_propagate` plus the forced response of
+    :func:`hodolib.relative.motion.cw_propagate` plus the forced response of
     :func:`thrust_response_matrix`.
 
     Parameters
@@ -152,7 +152,7 @@ def thrusting_propagate(state0, thrust, t, n):
 
     The batch shapes ``state0.shape[:-1]``, ``thrust.shape[:-1]``, ``t`` and ``n``
     broadcast together. In Eades's dimensionless variables (state of
-    :func:`hodolib.relative_motion.dimensionless_state`, thrust ``tau`` of
+    :func:`hodolib.relative.motion.dimensionless_state`, thrust ``tau`` of
     :func:`dimensionless_thrust`, time ``phi_T``) use ``n = 1``.
 
     Returns
@@ -215,7 +215,7 @@ def intercept_thrust(state0, t, n):
         phi**2 (5 + 3 cos phi) / 2`` vanishes (only at ``phi = n t = 0``) and out of the
         plane where ``1 - cos phi = 0`` (``phi = 2 k pi``). A time is rejected when the
         reciprocal condition number of the dimensionless matrix ``n**2 [K*]`` is below
-        :data:`hodolib.relative_motion.SINGULAR_TRANSFER_RCOND`.
+        :data:`hodolib.relative.motion.SINGULAR_TRANSFER_RCOND`.
 
     Examples
     --------
@@ -308,11 +308,11 @@ def exact_thrusting_motion(state0, thrust, t, n, a, *, rtol=1e-12, atol=1e-12):
     """Exact relative motion of a thrusting interceptor about a circular target orbit, by
     numerical integration of both satellites in inertial space.
 
-    The set-up is that of :func:`hodolib.relative_motion.exact_relative_motion` (target
+    The set-up is that of :func:`hodolib.relative.motion.exact_relative_motion` (target
     starting at ``(a, 0, 0)`` with velocity ``(0, n a, 0)``); each interceptor carries the
     constant specific thrust ``thrust`` along the target's *current* rotating axes
     (computed from the integrated target state), added to gravity as a perturbing
-    acceleration of :func:`hodolib.twobody.integrate_two_body`.
+    acceleration of :func:`hodolib.twobody.integrator.integrate_two_body`.
 
     Parameters
     ----------

@@ -40,15 +40,15 @@ variables ``Phi`` is ``cw_state_transition(1.0, phi_T)``.
 Units are any consistent set: ``n`` in radians per unit time, ``t`` in that time unit.
 
 The exact reference (:func:`exact_relative_motion`) integrates both satellites in inertial
-space with :func:`hodolib.twobody.integrate_two_body` and transforms the difference to
+space with :func:`hodolib.twobody.integrator.integrate_two_body` and transforms the difference to
 the rotating frame (:func:`inertial_to_rotating`); it shares no algebra with the linear
 solution.
 """
 
 import numpy as np
 
-from hodolib.twobody import integrate_two_body
-from hodolib.validation import finite, positive, vectors
+from hodolib.twobody.integrator import integrate_two_body
+from hodolib.twobody.validation import finite, positive, vectors
 
 __all__ = [
     "SINGULAR_TRANSFER_RCOND",
@@ -432,7 +432,8 @@ def exact_relative_motion(state0, t, n, a, *, rtol=1e-12, atol=1e-12):
     The target starts on the inertial x axis, ``r_T = (a, 0, 0)``, ``v_T = (0, n a, 0)``
     (so that the rotating frame coincides with the inertial axes at t = 0); the
     interceptor starts at :func:`rotating_to_inertial` of ``state0``. Target and
-    interceptors are integrated together (DOP853, :func:`hodolib.twobody.integrate_two_body`)
+    interceptors are integrated together (DOP853,
+    :func:`hodolib.twobody.integrator.integrate_two_body`)
     in canonical units (``a = n = mu = 1``) and the differences are transformed back to the
     rotating frame with :func:`inertial_to_rotating` at each time.
 

@@ -1,7 +1,7 @@
 """Culp's necessary condition: the convex portion (the lips) of the metric body.
 
 An infinitesimal impulse can belong to an optimal transfer only if its point on the metric
-body (:mod:`hodolib.metric_body`) lies on the body's convex hull, the *improved metric
+body (:mod:`hodolib.busemann.metric_body`) lies on the body's convex hull, the *improved metric
 body* (Culp 1966, II.a). The hull covers the concave portions by three developable
 surfaces of bitangent lines: a top, a bottom and a side surface (the *mantle*). What is
 left of the original body are two narrow *lips*; their edges are the endpoints of the
@@ -20,7 +20,7 @@ bitangents. This module computes them in two independent ways:
 
 Lengths are in units of ``R (1 - e²)^(1/2)`` with Culp's ``R = (2 ℓ³/μ)^(1/2) dv``: the body
 of that size depends on ``e`` alone. Angles are radians; δ, ψ, θ and ψ* follow the
-conventions of :mod:`hodolib.metric_body` (ψ* = ψ + γ is measured from the local
+conventions of :mod:`hodolib.busemann.metric_body` (ψ* = ψ + γ is measured from the local
 horizontal, positive away from the centre, Culp's eq. (52)).
 
 In these conventions the lips of the half ``0 < δ < π`` (``y > 0``) of the upper body
@@ -32,8 +32,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from hodolib import conics, metric_body
-from hodolib.validation import finite, in_range
+from hodolib.busemann import metric_body
+from hodolib.twobody import conics
+from hodolib.twobody.validation import finite, in_range
 
 __all__ = [
     "GAP_TOLERANCE",
@@ -75,8 +76,8 @@ def unit_body(e, delta, psi):
     """Point and outer unit normal of the metric body of size ``R (1 - e²)^(1/2) = 1``.
 
     The point is Culp's eq. (23), ``ρ / (R (1 - e²)^(1/2))``
-    (:func:`hodolib.metric_body.metric_body_surface`); the normal is eq. (22)
-    (:func:`hodolib.metric_body.metric_body_normal`) normalised and turned so that
+    (:func:`hodolib.busemann.metric_body.metric_body_surface`); the normal is eq. (22)
+    (:func:`hodolib.busemann.metric_body.metric_body_normal`) normalised and turned so that
     ``n · ρ > 0``. Since ``ρ(ψ + π, δ) = -ρ(ψ, δ)``, ``n · ρ(·, δ)`` on the ellipse of
     position δ is then largest at ψ: the normal points out of that ellipse.
 

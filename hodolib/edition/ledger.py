@@ -1,8 +1,8 @@
 """The catalogue of report items and the verification ledger built from the records.
 
-The catalogue (``hodolib/catalog/<report>.csv``) lists every section, numbered equation,
+The catalogue (``hodolib/edition/catalog/<report>.csv``) lists every section, numbered equation,
 figure panel, table and worked example of each report, with the line where it starts in
-the OCR text. The ledger joins it with the records that :mod:`hodolib.verify` left in the
+the OCR text. The ledger joins it with the records that :mod:`hodolib.edition.verify` left in the
 executed chapters: one entry per catalogue item, with the layers passed and a status.
 
 Statuses:
@@ -78,13 +78,13 @@ def catalogue_item(item_id):
     >>> catalogue_item("culp:eq:999")
     Traceback (most recent call last):
     ...
-    KeyError: "unknown catalogue id 'culp:eq:999' (ids look like 'culp:eq:4'; see hodolib/catalog/)"
+    KeyError: "unknown catalogue id 'culp:eq:999' (ids look like 'culp:eq:4'; see the catalogue)"
     """
     try:
         return catalogue()[item_id]
     except KeyError:
         raise KeyError(
-            f"unknown catalogue id {item_id!r} (ids look like 'culp:eq:4'; see hodolib/catalog/)"
+            f"unknown catalogue id {item_id!r} (ids look like 'culp:eq:4'; see the catalogue)"
         ) from None
 
 
@@ -246,7 +246,9 @@ def main(argv=None):
     """Print a ledger's summary; with ``--write-expectation``, record what it reached."""
     import argparse
 
-    parser = argparse.ArgumentParser(prog="python -m hodolib.ledger", description=main.__doc__)
+    parser = argparse.ArgumentParser(
+        prog="python -m hodolib.edition.ledger", description=main.__doc__
+    )
     parser.add_argument("ledger", type=Path, help="book/_build/ledger.json")
     parser.add_argument("--write-expectation", type=Path, metavar="JSON")
     args = parser.parse_args(argv)

@@ -19,7 +19,7 @@ Every function raises :class:`VerificationError` when its check fails, so a chap
 executes without error has passed all of its checks. Every function also leaves a
 *record*: a dictionary carrying the catalogue id, displayed in the cell's output under the
 MIME type :data:`RECORD_MIME` beside a readable rendering. Because the records live in the
-executed notebooks, they survive cached builds; :mod:`hodolib.ledger` collects them into the
+executed notebooks, they survive cached builds; :mod:`hodolib.edition.ledger` collects them into the
 ledger. Outside a notebook the records are kept in :data:`RECORDS` only.
 """
 
@@ -31,7 +31,7 @@ import re
 import numpy as np
 import sympy as sp
 
-from hodolib.ledger import catalogue_item
+from hodolib.edition.ledger import catalogue_item
 
 #: MIME type of the verification records in the chapters' outputs.
 RECORD_MIME = "application/vnd.hodolib.record+json"
@@ -129,7 +129,7 @@ def derive(item_id, derived, printed, *, how, subs=None):
     >>> derive("culp:eq:5", r, 2*r, how="wrong")
     Traceback (most recent call last):
     ...
-    hodolib.verify.VerificationError: culp:eq:5: could not prove derived == printed; ...
+    hodolib.edition.verify.VerificationError: culp:eq:5: could not prove derived == printed; ...
     """
     catalogue_item(item_id)
     pairs = _pairs(item_id, derived, printed, subs)
@@ -175,7 +175,7 @@ def erratum(item_id, *, printed, corrected, derived, what, demonstration, subs=N
     ...         what="none", demonstration="none")
     Traceback (most recent call last):
     ...
-    hodolib.verify.VerificationError: culp:eq:5: the printed form equals the derived one; ...
+    hodolib.edition.verify.VerificationError: culp:eq:5: the printed form equals the derived ...
     """
     catalogue_item(item_id)
     for k, (d, c) in enumerate(_pairs(item_id, derived, corrected, subs)):
@@ -252,7 +252,7 @@ def check(item_id, computed, reference, *, rtol=0.0, atol=0.0, against, paramete
     >>> check("culp:eq:4", [1.0], [1.1], rtol=1e-3, against="an example")
     Traceback (most recent call last):
     ...
-    hodolib.verify.VerificationError: culp:eq:4: check against an example failed: ...
+    hodolib.edition.verify.VerificationError: culp:eq:4: check against an example failed: ...
     """
     catalogue_item(item_id)
     c = np.asarray(computed, dtype=float)
@@ -304,7 +304,7 @@ def claim(item_id, holds, *, statement, how):
     >>> claim("culp:sec:I.c", [True, False], statement="a claim", how="an example")
     Traceback (most recent call last):
     ...
-    hodolib.verify.VerificationError: culp:sec:I.c: claim fails in 1 of 2 cases: a claim
+    hodolib.edition.verify.VerificationError: culp:sec:I.c: claim fails in 1 of 2 cases: a claim
     """
     catalogue_item(item_id)
     h = np.asarray(holds)
@@ -357,7 +357,7 @@ def claim_erratum(
     ...               corrected_holds=[True], what="w", demonstration="d")
     Traceback (most recent call last):
     ...
-    hodolib.verify.VerificationError: culp:sec:II.b: the printed claim holds in every tested ...
+    hodolib.edition.verify.VerificationError: culp:sec:II.b: the printed claim holds in every ...
     """
     catalogue_item(item_id)
     p = np.asarray(printed_holds)
@@ -401,7 +401,7 @@ def figure(item_id, fig, *, parameters):
     """Save a regenerated report figure deterministically, display it once and close it.
 
     The file is ``<figure dir>/<report>/fig-<number>.png``; see
-    :func:`hodolib.plotting.figure_dir`.
+    :func:`hodolib.edition.plotting.figure_dir`.
 
     Examples
     --------
@@ -415,7 +415,7 @@ def figure(item_id, fig, *, parameters):
     >>> os.path.exists(os.path.join(os.environ["HODOLIB_FIGURE_DIR"], "culp", "fig-1.png"))
     True
     """
-    from hodolib.plotting import figure_path, save_figure
+    from hodolib.edition.plotting import figure_path, save_figure
 
     item = catalogue_item(item_id)
     if item["kind"] != "fig":
@@ -447,7 +447,7 @@ def not_applicable(item_id, reason):
     >>> not_applicable("culp:sec:II", "")
     Traceback (most recent call last):
     ...
-    hodolib.verify.VerificationError: culp:sec:II: a reason is required
+    hodolib.edition.verify.VerificationError: culp:sec:II: a reason is required
     """
     catalogue_item(item_id)
     if not reason or not reason.strip():
@@ -523,7 +523,7 @@ def _emit(record, *, html_body=None, bundle=None, text=None):
     from IPython.display import display
 
     # One output: what the reader sees, and the record, which the book's build collects
-    # from the rendered page and then removes (see hodolib.sphinxext).
+    # from the rendered page and then removes (see hodolib.edition.sphinxext).
     data = dict(bundle or {})
     if html_body is not None:
         data["text/html"] = html_body

@@ -3,7 +3,7 @@
 Culp (1966, II.g) generates maneuvers that can be optimal. An impulse of fixed direction
 ψ* at a fixed position θ* = θ + β (eqs. (51)-(52)) moves the orbit through the
 configuration space; it satisfies the necessary condition while its point on the local
-metric body stays on the convex portion (a *lip*, :mod:`hodolib.necessary_condition`).
+metric body stays on the convex portion (a *lip*, :mod:`hodolib.busemann.necessary_condition`).
 Where the point reaches an edge of the lip the impulse ends, and the *corner condition*
 names the next impulse: the one at the opposite endpoint of the bitangent whose end the
 edge is (a mantle bitangent joins the upper and the lower body, a top or bottom bitangent
@@ -16,7 +16,7 @@ the sum of the two minimum escape impulses, Culp's unnumbered equation (53)
 
 in units of (μ/L)^(1/2); where the generated maneuver becomes dearer, it is defeated.
 
-Conventions are those of :mod:`hodolib.orbit_variation`: angles in radians, ψ* from the
+Conventions are those of :mod:`hodolib.busemann.orbit_variation`: angles in radians, ψ* from the
 local horizontal toward the outward radial, u the speed variable of eq. (39), lengths in
 the units of Culp's reference length ``L`` (``length_unit``).
 """
@@ -26,10 +26,11 @@ from typing import NamedTuple
 import numpy as np
 from scipy.optimize import brentq
 
-from hodolib import conics, metric_body
-from hodolib import necessary_condition as nc
-from hodolib import orbit_variation as ov
-from hodolib.validation import finite, in_range, positive
+from hodolib.busemann import metric_body
+from hodolib.busemann import necessary_condition as nc
+from hodolib.busemann import orbit_variation as ov
+from hodolib.twobody import conics
+from hodolib.twobody.validation import finite, in_range, positive
 
 __all__ = [
     "Corner",
@@ -43,7 +44,7 @@ __all__ = [
 ]
 
 #: Margin (radians of ψ*) by which a point may fall outside the lip and still count as on
-#: it: the rounding of the lip edges of :func:`hodolib.necessary_condition.lip_boundaries`
+#: it: the rounding of the lip edges of :func:`hodolib.busemann.necessary_condition.lip_boundaries`
 #: (bisected to ~1e-11 rad) with a factor ten to spare.
 EDGE_TOLERANCE = 1e-10
 
@@ -108,7 +109,8 @@ def lip_margin(e, theta, psi_star):
 
     The impulse (θ, ψ*) raises the energy when it points forward of the normal to the
     velocity (``cos(ψ* - γ) > 0``): its point is on the upper body, and on the lip when
-    ψ* lies between the bounds of :func:`hodolib.necessary_condition.necessary_condition_bounds`.
+    ψ* lies between the bounds of
+    :func:`hodolib.busemann.necessary_condition.necessary_condition_bounds`.
     Otherwise it is on the lower body, whose lips are those of the upper body reversed
     (the infinitesimal body is symmetric about its centre), so ψ* ± π is tested.
 
@@ -321,9 +323,9 @@ def follow_impulse(
         Culp's L, > 0.
     method : {"exact", "euler"}, optional
         ``"exact"``: the orbit after each magnitude from the state vector
-        (:func:`hodolib.orbit_variation.impulse_exact`), the end found by Brent's method
+        (:func:`hodolib.busemann.orbit_variation.impulse_exact`), the end found by Brent's method
         to 1e-10 in u. ``"euler"``: Culp's scheme, Euler steps of ``step`` in u
-        (:func:`hodolib.orbit_variation.integrate_impulse`); the end is the last node on
+        (:func:`hodolib.busemann.orbit_variation.integrate_impulse`); the end is the last node on
         the lip, as in III.b.
     step : float, optional
         Euler step, > 0; for the exact method, where the scan for the end begins (the end

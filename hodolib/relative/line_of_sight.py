@@ -16,14 +16,14 @@ local vertical ``e_r`` -- to the other particle (Eades's Figs. C.1 and C.2):
 Eades writes the arctangents of one argument; they give the right angle only where
 ``y > 0`` (the interceptor ahead). The two-argument arctangent used here is right
 everywhere. ``(x, y)`` are the Cartesian relative coordinates of
-:mod:`hodolib.relative_motion` and ``(lambda, sigma)`` the dimensionless shell coordinates
-of :mod:`hodolib.shell_coordinates`; the functions take the dimensionless ``(xi, eta) =
+:mod:`hodolib.relative.motion` and ``(lambda, sigma)`` the dimensionless shell coordinates
+of :mod:`hodolib.relative.shell_coordinates`; the functions take the dimensionless ``(xi, eta) =
 (x, y) / r_T`` (the angles do not depend on the scale).
 """
 
 import numpy as np
 
-from hodolib.validation import finite, in_range, vectors
+from hodolib.twobody.validation import finite, in_range, vectors
 
 __all__ = [
     "angular_offset",

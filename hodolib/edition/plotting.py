@@ -98,7 +98,7 @@ def draw_conic(ax, points, *, height=0.0, **style):
     ax : matplotlib.axes.Axes or mpl_toolkits.mplot3d.Axes3D
         Target axes.
     points : array_like, shape (n, 2) or (n, 3)
-        Points along the curve, e.g. positions from :func:`hodolib.conics.perifocal_state`.
+        Points along the curve, e.g. positions from :func:`hodolib.twobody.conics.perifocal_state`.
         Planar points on 3-D axes are drawn in the plane ``z = height`` (the physical
         plane of the orbits at the default 0).
     height : float
@@ -144,7 +144,7 @@ def draw_cone(ax, grid, **style):
     ax : mpl_toolkits.mplot3d.Axes3D
         Target axes.
     grid : array_like, shape (m, n, 3)
-        Surface points, e.g. :func:`hodolib.configuration_space.associated_cone` on a mesh
+        Surface points, e.g. :func:`hodolib.busemann.configuration_space.associated_cone` on a mesh
         of heights and azimuths.
     **style
         Passed to ``ax.plot_surface``; by default a translucent, unshaded surface with

@@ -1,7 +1,7 @@
 """Geometry of the in-plane relative motion of the linear solution: the drifting
 relative-motion ellipse and its hodograph (Eades 1972, Sections II.1 to II.3).
 
-Conventions are those of :mod:`hodolib.relative_motion`: the interceptor is measured
+Conventions are those of :mod:`hodolib.relative.motion`: the interceptor is measured
 relative to a target on a circular orbit, ``xi`` radial (outward), ``eta`` along-track
 (ahead), ``zeta`` out of plane, in Eades's dimensionless variables (eq. A.31): lengths over
 the target radius ``r_T``, rates over the circular speed ``r_T n``, primes meaning
@@ -25,7 +25,7 @@ of motion.
 
 import numpy as np
 
-from hodolib.validation import finite, vectors
+from hodolib.twobody.validation import finite, vectors
 
 __all__ = [
     "RELATIVE_ELLIPSE_ECCENTRICITY",
@@ -34,8 +34,8 @@ __all__ = [
     "ellipse_centre",
     "ellipse_phase",
     "ellipse_semi_axes",
-    "hodograph_centre",
-    "hodograph_velocity",
+    "relative_velocity_centre",
+    "relative_velocity",
     "in_plane_amplitude",
     "loop_ratio",
     "no_drift_along_track_rate",
@@ -275,7 +275,7 @@ def relative_ellipse_position(state0, phi_T):
     2 K_2 sin(phi_T + K_3)``.
 
     This is the in-plane part of the linear solution (eq. A.33a), written through the
-    ellipse's geometry; :func:`hodolib.relative_motion.cw_propagate` gives the same from
+    ellipse's geometry; :func:`hodolib.relative.motion.cw_propagate` gives the same from
     the state-transition matrix.
 
     Parameters
@@ -313,7 +313,7 @@ def relative_ellipse_position(state0, phi_T):
     )
 
 
-def hodograph_centre(state0):
+def relative_velocity_centre(state0):
     """Centre ``(xi'_c, eta'_c) = (0, -3 (2 xi_0 + eta'_0))`` of the relative-motion
     hodograph (eq. II.13, corrected).
 
@@ -332,19 +332,19 @@ def hodograph_centre(state0):
 
     Examples
     --------
-    >>> hodograph_centre([1e-3, 0, 0, 0, 0, 0])
+    >>> relative_velocity_centre([1e-3, 0, 0, 0, 0, 0])
     array([ 0.   , -0.006])
     """
     drift = along_track_drift(state0)
     return np.stack([np.zeros_like(drift), drift], axis=-1)
 
 
-def hodograph_velocity(state0, phi_T):
+def relative_velocity(state0, phi_T):
     """Relative velocity on the hodograph ellipse (eq. A.34a, in-plane):
     ``xi' = -K_2 sin(phi_T + K_3)``, ``eta' = eta'_c - 2 K_2 cos(phi_T + K_3)``.
 
     Semi-axes ``K_2`` (radial rate) and ``2 K_2`` (along-track rate), centre
-    :func:`hodograph_centre`; rates are ``d / d phi_T`` of the dimensionless coordinates,
+    :func:`relative_velocity_centre`; rates are ``d / d phi_T`` of the dimensionless coordinates,
     velocities seen in the rotating frame over the circular speed ``r_T n``.
 
     Parameters
@@ -363,7 +363,7 @@ def hodograph_velocity(state0, phi_T):
     --------
     At ``phi_T = 0`` the hodograph returns the initial rates:
 
-    >>> hodograph_velocity([1e-3, 2e-3, 0, 3e-4, -1e-3, 0], 0.0)
+    >>> relative_velocity([1e-3, 2e-3, 0, 3e-4, -1e-3, 0], 0.0)
     array([ 0.0003, -0.001 ])
     """
     xi0, eta0, xip0, etap0, phi_T = _with_phase(state0, phi_T)

@@ -2,7 +2,7 @@
 
 For an initial ellipse E (eccentricity ``e``, major axis ``ell``, Culp's ℓ) an impulse of
 magnitude ``dv`` applied at every position of the orbit and in every direction of the
-plane moves E's point of the configuration space (:mod:`hodolib.configuration_space`)
+plane moves E's point of the configuration space (:mod:`hodolib.busemann.configuration_space`)
 to a closed surface around E: the *metric body* (Busemann 1965; Culp 1966, II.a-c). Only
 its convex portion, the part that lies on its convex hull, can belong to an optimal
 maneuver.
@@ -34,8 +34,9 @@ from typing import NamedTuple
 import numpy as np
 from scipy.spatial import ConvexHull
 
-from hodolib import configuration_space, conics
-from hodolib.validation import finite, in_range, positive, vectors
+from hodolib.busemann import configuration_space
+from hodolib.twobody import conics
+from hodolib.twobody.validation import finite, in_range, positive, vectors
 
 __all__ = [
     "MetricBodyHull",
@@ -257,7 +258,7 @@ def metric_body_normal(e, ell, delta, psi, dv=1.0, mu=1.0):
         Not normalised, and not consistently outward: since rho(psi + pi) = -rho while the
         cross product keeps its sign, no fixed orientation of it points out of the body
         everywhere (orient it by the sign of n . rho where that matters, as
-        :func:`hodolib.necessary_condition.unit_body` does).
+        :func:`hodolib.busemann.necessary_condition.unit_body` does).
 
     Examples
     --------
@@ -335,9 +336,9 @@ def apply_impulse(point, delta, psi, dv, mu=1.0):
     """The configuration-space point of an orbit after a real impulse at position δ.
 
     The orbit is given by its point ``(f_x, f_y, ℓ)`` (any orientation, counterclockwise
-    motion). The state at δ comes from the conic (:func:`hodolib.conics.perifocal_state`);
+    motion). The state at δ comes from the conic (:func:`hodolib.twobody.conics.perifocal_state`);
     the impulse is added to the velocity and the new orbit is recomputed from the state
-    (:func:`hodolib.configuration_space.orbit_point`). Nothing is linearised.
+    (:func:`hodolib.busemann.configuration_space.orbit_point`). Nothing is linearised.
 
     Parameters
     ----------

@@ -22,8 +22,8 @@ import sys
 
 import numpy as np
 
-from hodolib import intercept, thrusting
-from hodolib import multiple_impulse as mi
+from hodolib.busemann import multiple_impulse as mi
+from hodolib.relative import intercept, thrusting
 
 __all__ = [
     "EXAMPLES",
@@ -94,13 +94,13 @@ def sample_maneuver(method="euler", step=1e-3):
     ----------
     method : {"euler", "exact"}, optional
         Euler's steps of ``step`` in u (the thesis's scheme) or the exact orbit after each
-        finite impulse (:func:`hodolib.multiple_impulse.follow_impulse`).
+        finite impulse (:func:`hodolib.busemann.multiple_impulse.follow_impulse`).
     step : float, optional
         Euler step in u.
 
     Returns
     -------
-    hodolib.multiple_impulse.Maneuver
+    hodolib.busemann.multiple_impulse.Maneuver
         Two impulses, cached: repeated calls return the same object.
 
     Examples
@@ -129,7 +129,7 @@ def sample_maneuver_values(method="euler", step=1e-3):
     ----------
     method : {"euler", "exact"}, optional
         Euler's steps of ``step`` in u (the thesis's scheme) or the exact orbit after each
-        finite impulse (:func:`hodolib.multiple_impulse.follow_impulse`).
+        finite impulse (:func:`hodolib.busemann.multiple_impulse.follow_impulse`).
     step : float, optional
         Euler step in u.
 
@@ -325,7 +325,3 @@ def main(argv=None):
         return 2
     print(json.dumps(out, indent=2, sort_keys=True))
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

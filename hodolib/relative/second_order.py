@@ -2,13 +2,13 @@
 (Eades 1972, Appendix E and Chapter IV).
 
 The frame, the dimensionless variables and the sign conventions are those of
-:mod:`hodolib.relative_motion`: ``(xi, eta, zeta) = (x, y, z) / r_T`` (radial out,
+:mod:`hodolib.relative.motion`: ``(xi, eta, zeta) = (x, y, z) / r_T`` (radial out,
 along-track ahead, orbit normal; interceptor minus target), primes meaning
 ``d / d phi_T`` with ``phi_T = n t`` the angle swept by the target.
 
 Expanding the exact relative equations to second order in the separation (eq. E.6) and
 writing ``xi = xi_1 + xi_2`` etc. (eq. E.7) splits them into the linear equations (E.8),
-solved by :func:`hodolib.relative_motion.cw_state_transition`, and the second-order
+solved by :func:`hodolib.relative.motion.cw_state_transition`, and the second-order
 equations (E.9)::
 
     xi_2''  - 2 eta_2' - 3 xi_2 = -3 (xi_1**2 - (eta_1**2 + zeta_1**2) / 2)
@@ -33,8 +33,8 @@ separation, where the linear solution's falls like the square.
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from hodolib.relative_motion import cw_propagate, dimensional_state, dimensionless_state
-from hodolib.validation import finite, positive, vectors
+from hodolib.relative.motion import cw_propagate, dimensional_state, dimensionless_state
+from hodolib.twobody.validation import finite, positive, vectors
 
 __all__ = [
     "SECOND_ORDER_CONSTANTS",
@@ -57,7 +57,7 @@ def second_order_constants(state0):
     ----------
     state0 : array_like
         Dimensionless initial states ``(xi_0, eta_0, zeta_0, xi'_0, eta'_0, zeta'_0)``,
-        shape (..., 6) (see :func:`hodolib.relative_motion.dimensionless_state`).
+        shape (..., 6) (see :func:`hodolib.relative.motion.dimensionless_state`).
 
     Returns
     -------
@@ -214,7 +214,7 @@ def second_order_propagate(state0, t, n, a):
         Relative states ``(x, y, z, x dot, y dot, z dot)`` at t = 0, shape (..., 6).
     t : array_like
         Times since the initial states, any sign; broadcast as in
-        :func:`hodolib.relative_motion.cw_propagate` (``t[:, None]`` with states of shape
+        :func:`hodolib.relative.motion.cw_propagate` (``t[:, None]`` with states of shape
         (m, 6) gives (k, m, 6)).
     n, a : float
         Mean motion and radius of the circular target orbit, > 0.
@@ -229,7 +229,7 @@ def second_order_propagate(state0, t, n, a):
     The second-order state is closer to the exact motion than the linear one (here a
     radial offset of 0.01 a, half a revolution later):
 
-    >>> from hodolib.relative_motion import exact_relative_motion
+    >>> from hodolib.relative.motion import exact_relative_motion
     >>> state0 = [0.01, 0.0, 0.0, 0.0, 0.0, 0.0]
     >>> exact = exact_relative_motion(state0, [np.pi], 1.0, 1.0)[0]
     >>> linear = cw_propagate(state0, np.pi, 1.0)

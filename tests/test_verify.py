@@ -65,8 +65,9 @@ def test_erratum_needs_a_real_difference_and_a_correct_correction():
 
 
 def test_check_tolerances_are_enforced():
-    V.check("culp:eq:6", [1.0, 2.0], [1.0 + 1e-10, 2.0], rtol=1e-9, against="reference")
-    assert last()["max_abs_error"] == pytest.approx(1e-10, rel=1e-3)
+    V.check("culp:eq:6", [1.0, 2.0], [1.0 + 1e-11, 2.0], rtol=1e-9, against="reference")
+    assert last()["max_abs_error"] == pytest.approx(1e-11, rel=1e-3)
+    assert last()["headroom"] == pytest.approx(100, rel=1e-3)
     with pytest.raises(V.VerificationError, match="1 of 2 values out of tolerance"):
         V.check("culp:eq:6", [1.0, 2.0], [1.0 + 1e-8, 2.0], rtol=1e-9, against="reference")
 
@@ -114,3 +115,32 @@ def test_claim_erratum_needs_a_failing_printed_claim_and_a_holding_correction():
         "culp:sec:II.b", printed_holds=[False, True], corrected_holds=[True, True], **kw
     )
     assert [r["layer"] for r in V.RECORDS[-2:]] == ["erratum", "checked"]
+
+
+def test_low_headroom_fails_unless_explained():
+    with pytest.raises(V.VerificationError, match="headroom 2 .* below 10"):
+        V.check("culp:eq:6", [1.0], [1.0 + 5e-10], rtol=1e-9, against="reference")
+    V.check(
+        "culp:eq:6",
+        [1.0],
+        [1.0 + 5e-10],
+        rtol=1e-9,
+        against="reference",
+        headroom_reason="the reference itself is accurate to 1e-9 only",
+    )
+    assert last()["headroom"] == pytest.approx(2, rel=1e-3)
+    assert last()["headroom_reason"].startswith("the reference")
+    V.check("culp:eq:6", [1.0], [1.0], rtol=1e-9, against="reference")
+    assert last()["headroom"] is None  # exact agreement
+
+
+def test_claim_bounds_record_measured_value_and_headroom():
+    V.claim("culp:sec:I.c", [True], statement="s", how="h", bounds={"r": ([1e-13, 2e-13], 1e-11)})
+    (b,) = last()["bounds"]
+    assert (b["measured"], b["bound"], b["headroom"]) == pytest.approx((2e-13, 1e-11, 50))
+    with pytest.raises(V.VerificationError, match="breaks the bound"):
+        V.claim("culp:sec:I.c", statement="s", how="h", bounds={"r": (2.0, 1.0)})
+    with pytest.raises(V.VerificationError, match="breaks the bound >="):
+        V.claim("culp:sec:I.c", statement="s", how="h", bounds={"depth": (0.5, ">=", 1.0)})
+    with pytest.raises(V.VerificationError, match="headroom 3"):
+        V.claim("culp:sec:I.c", statement="s", how="h", bounds={"depth": (3.0, ">=", 1.0)})

@@ -47,7 +47,7 @@ def figure_dir():
     env = os.environ.get("HODOLIB_FIGURE_DIR")
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[1] / "book" / "_build" / "figures"
+    return Path(__file__).resolve().parents[2] / "book" / "_build" / "figures"
 
 
 def figure_path(item_id):

@@ -227,10 +227,24 @@ def erratum(item_id, *, printed, corrected, derived, what, demonstration, subs=N
 # layer 3: checks against physics
 
 
-def check(item_id, computed, reference, *, rtol=0.0, atol=0.0, against, parameters=None):
+def check(
+    item_id,
+    computed,
+    reference,
+    *,
+    rtol=0.0,
+    atol=0.0,
+    against,
+    parameters=None,
+    headroom_reason=None,
+):
     """Compare a closed form with an independent computation, elementwise.
 
-    Passes when every ``|computed - reference| <= atol + rtol * |reference|``.
+    Passes when every ``|computed - reference| <= atol + rtol * |reference|`` and the
+    *headroom*, the smallest ratio of that bound to the error, is at least
+    :data:`MIN_HEADROOM`: a bound within a factor of ten of what is measured may be crossed
+    on another CPU, BLAS kernel or thread count. A check that cannot do better says why in
+    ``headroom_reason``; it is then listed on the verification page.
 
     Parameters
     ----------
@@ -244,15 +258,23 @@ def check(item_id, computed, reference, *, rtol=0.0, atol=0.0, against, paramete
         What the independent computation is.
     parameters : str, optional
         The parameter sets used.
+    headroom_reason : str, optional
+        Why the bound cannot be ten times the error (required when it is not).
 
     Examples
     --------
     >>> check("culp:eq:4", [1.0, 2.0], [1.0, 2.0 + 1e-12], rtol=1e-10,
     ...       against="an example")
+    >>> RECORDS[-1]["headroom"] > 10
+    True
     >>> check("culp:eq:4", [1.0], [1.1], rtol=1e-3, against="an example")
     Traceback (most recent call last):
     ...
     hodolib.edition.verify.VerificationError: culp:eq:4: check against an example failed: ...
+    >>> check("culp:eq:4", [1.0], [1.0 + 5e-4], rtol=1e-3, against="an example")
+    Traceback (most recent call last):
+    ...
+    hodolib.edition.verify.VerificationError: culp:eq:4: headroom 2 (bound / error) is below 10 ...
     """
     catalogue_item(item_id)
     c = np.asarray(computed, dtype=float)
@@ -275,6 +297,8 @@ def check(item_id, computed, reference, *, rtol=0.0, atol=0.0, against, paramete
             f"out of tolerance (rtol={rtol:g}, atol={atol:g}); first at index {k}: "
             f"computed {c.ravel()[k]!r}, reference {r.ravel()[k]!r}"
         )
+    headroom = _headroom(atol + rtol * np.abs(r), err)
+    _require_headroom(item_id, headroom, headroom_reason, f"check against {against}")
     record = {
         "id": item_id,
         "layer": "checked",
@@ -285,18 +309,40 @@ def check(item_id, computed, reference, *, rtol=0.0, atol=0.0, against, paramete
         "max_rel_error": float(rel.max()),
         "rtol": float(rtol),
         "atol": float(atol),
+        "headroom": headroom,
+        "headroom_reason": headroom_reason,
     }
     summary = (
         f"checked against {against}: {c.size} values, max |error| {err.max():.2e}, "
-        f"max relative error {rel.max():.2e} (rtol {rtol:g}, atol {atol:g})"
+        f"max relative error {rel.max():.2e} (rtol {rtol:g}, atol {atol:g}; "
+        f"headroom {_fmt_headroom(headroom)})"
     )
     if parameters:
         summary += f"; {parameters}"
     _emit(record, html_body=_badge("checked", item_id, summary))
 
 
-def claim(item_id, holds, *, statement, how):
-    """Test a claim made in the report's prose; every entry of ``holds`` must be true.
+def claim(item_id, holds=(), *, statement, how, bounds=None, headroom_reason=None):
+    """Test a claim made in the report's prose.
+
+    Every entry of ``holds`` must be true, and every numeric threshold the test needs is
+    given in ``bounds`` rather than folded into a boolean, so that the record carries the
+    measured value, its bound and the headroom between them (see :func:`check`).
+
+    Parameters
+    ----------
+    item_id : str
+        Catalogue id.
+    holds : bool or array_like of bool
+        Conditions with no numeric threshold (an ordering, a sign, a count).
+    statement, how : str
+        The claim as tested, and how it was tested.
+    bounds : dict, optional
+        ``name: (measured, bound)`` requires ``max |measured| <= bound``;
+        ``name: (measured, ">=", bound)`` requires ``min measured >= bound > 0``. The
+        headroom is ``bound / measured`` or ``measured / bound``.
+    headroom_reason : str, optional
+        Why a bound cannot be ten times the measured value (required when it is not).
 
     Examples
     --------
@@ -305,25 +351,44 @@ def claim(item_id, holds, *, statement, how):
     Traceback (most recent call last):
     ...
     hodolib.edition.verify.VerificationError: culp:sec:I.c: claim fails in 1 of 2 cases: a claim
+    >>> claim("culp:sec:I.c", statement="a claim", how="an example",
+    ...       bounds={"residual": ([1e-14, -3e-14], 1e-12), "depth": (0.5, ">=", 1e-3)})
+    >>> [round(b["headroom"], 1) for b in RECORDS[-1]["bounds"]]
+    [33.3, 500.0]
+    >>> claim("culp:sec:I.c", statement="a claim", how="an example",
+    ...       bounds={"residual": (1e-4, 1.5e-4)})
+    Traceback (most recent call last):
+    ...
+    hodolib.edition.verify.VerificationError: culp:sec:I.c: headroom 1.5 (bound / error) is ...
     """
     catalogue_item(item_id)
-    h = np.asarray(holds)
+    h = np.atleast_1d(np.asarray(holds, dtype=bool if np.size(holds) == 0 else None))
     if h.dtype != bool:
         raise VerificationError(f"{item_id}: claim needs booleans; got dtype {h.dtype}")
-    if h.size == 0:
+    if h.size == 0 and not bounds:
         raise VerificationError(f"{item_id}: claim tested on no cases")
     if not h.all():
         raise VerificationError(
             f"{item_id}: claim fails in {int((~h).sum())} of {h.size} cases: {statement}"
         )
+    measured = [_bound_record(item_id, name, spec) for name, spec in (bounds or {}).items()]
+    for b in measured:
+        _require_headroom(item_id, b["headroom"], headroom_reason, f"the bound on {b['name']}")
+    n = int(h.size) + sum(b["n"] for b in measured)
     record = {
         "id": item_id,
         "layer": "checked",
         "claim": statement,
         "against": how,
-        "n": int(h.size),
+        "n": n,
+        "bounds": measured,
+        "headroom": min((b["headroom"] for b in measured), default=None),
+        "headroom_reason": headroom_reason,
     }
-    _emit(record, html_body=_badge("checked", item_id, f"{statement} ({how}; {h.size} cases)"))
+    detail = "".join(
+        f"; {b['name']} {b['measured']:.2e} {b['relation']} {b['bound']:.2e}" for b in measured
+    )
+    _emit(record, html_body=_badge("checked", item_id, f"{statement} ({how}; {n} cases{detail})"))
 
 
 def claim_erratum(
@@ -458,6 +523,65 @@ def not_applicable(item_id, reason):
 
 # --------------------------------------------------------------------------------------
 # helpers
+
+#: Smallest headroom (bound / measured) a check may have without saying why.
+MIN_HEADROOM = 10.0
+
+
+def _headroom(bound, err):
+    """min(bound / err) over the entries; None when every error is exactly zero."""
+    bound, err = np.broadcast_arrays(np.asarray(bound, float), np.asarray(err, float))
+    nonzero = err > 0
+    if not nonzero.any():
+        return None
+    return float(np.min(bound[nonzero] / err[nonzero]))
+
+
+def _fmt_headroom(headroom):
+    return "exact" if headroom is None else f"{headroom:.3g}"
+
+
+def _require_headroom(item_id, headroom, reason, what):
+    if headroom is not None and headroom < MIN_HEADROOM and not (reason and reason.strip()):
+        raise VerificationError(
+            f"{item_id}: headroom {headroom:.2g} (bound / error) is below {MIN_HEADROOM:g} "
+            f"in {what}: tighten the computation, or say in headroom_reason why it cannot be"
+        )
+
+
+def _bound_record(item_id, name, spec):
+    """Check one named bound of a claim and describe it."""
+    if len(spec) == 2:
+        (measured, bound), relation = spec, "<="
+    elif len(spec) == 3 and spec[1] in ("<=", ">="):
+        measured, relation, bound = spec
+    else:
+        raise VerificationError(
+            f"{item_id}: bound {name!r} must be (measured, bound) or (measured, '>=', bound)"
+        )
+    m = np.asarray(measured, dtype=float)
+    if m.size == 0 or not np.isfinite(m).all() or not np.isfinite(bound) or bound <= 0:
+        raise VerificationError(
+            f"{item_id}: bound {name!r} needs finite measured values and a positive bound"
+        )
+    if relation == "<=":
+        worst = float(np.abs(m).max())
+        ok, headroom = worst <= bound, _headroom(bound, worst)
+    else:
+        worst = float(m.min())
+        ok, headroom = worst >= bound, worst / bound
+    if not ok:
+        raise VerificationError(
+            f"{item_id}: {name} is {worst:.3e}, which breaks the bound {relation} {bound:.3e}"
+        )
+    return {
+        "name": name,
+        "measured": worst,
+        "relation": relation,
+        "bound": float(bound),
+        "headroom": headroom,
+        "n": int(m.size),
+    }
 
 
 def _as_list(x):

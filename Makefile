@@ -49,6 +49,7 @@ figures: book
 lint: $(STAMP)
 	$(VENV)/bin/ruff check hodolib tests scripts
 	$(VENV)/bin/ruff format --check hodolib tests scripts
+	$(PY) scripts/lint_chapters.py
 
 unit: $(STAMP)
 	$(PY) -m pytest -q -m "not book and not browser"

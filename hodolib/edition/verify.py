@@ -322,6 +322,159 @@ def check(
     _emit(record, html_body=_badge("checked", item_id, summary))
 
 
+def check_order(
+    item_id, errors, scales, *, expected, within, against, parameters=None, headroom_reason=None
+):
+    """Check the observed order of convergence of an error as a small parameter shrinks.
+
+    The observed orders ``log(E_i / E_(i+1)) / log(s_i / s_(i+1))`` (see
+    :func:`hodolib.numerics.differences.observed_order`) must all lie within ``within`` of
+    ``expected``; the record carries the orders and the headroom ``within / max deviation``.
+
+    Parameters
+    ----------
+    item_id : str
+        Catalogue id.
+    errors : array_like
+        Error magnitudes, shape ``(len(scales), ...)``, positive.
+    scales : array_like
+        The step, separation or impulse of each row.
+    expected, within : float
+        The order the theory gives, and the allowed deviation (from the next term of the
+        error's expansion, say so in ``against``).
+    against, parameters, headroom_reason : str
+        As for :func:`check`.
+
+    Returns
+    -------
+    ndarray
+        The observed orders, shape ``(len(scales) - 1, ...)``.
+
+    Examples
+    --------
+    >>> h = np.array([1e-2, 5e-3, 2.5e-3])
+    >>> orders = check_order("culp:eq:4", 3 * h**2 + h**3, h, expected=2, within=0.05,
+    ...                      against="a second-order error")
+    >>> [round(p, 3) for p in RECORDS[-1]["orders"]]
+    [2.003, 2.002]
+    >>> check_order("culp:eq:4", 3 * h, h, expected=2, within=0.05, against="first order")
+    Traceback (most recent call last):
+    ...
+    hodolib.edition.verify.VerificationError: culp:eq:4: observed orders 1 to 1, not within ...
+    """
+    from hodolib.numerics.differences import observed_order
+
+    catalogue_item(item_id)
+    try:
+        orders = observed_order(errors, scales)
+    except ValueError as exc:
+        raise VerificationError(f"{item_id}: {exc}") from None
+    deviation = float(np.abs(orders - expected).max())
+    if deviation > within:
+        raise VerificationError(
+            f"{item_id}: observed orders {orders.min():.4g} to {orders.max():.4g}, not within "
+            f"{within:g} of {expected:g} ({against})"
+        )
+    headroom = _headroom(within, deviation)
+    _require_headroom(item_id, headroom, headroom_reason, f"the order check against {against}")
+    record = {
+        "id": item_id,
+        "layer": "checked",
+        "against": against,
+        "parameters": parameters,
+        "n": int(orders.size),
+        "orders": [float(o) for o in np.ravel(orders)],
+        "expected_order": float(expected),
+        "within": float(within),
+        "headroom": headroom,
+        "headroom_reason": headroom_reason,
+    }
+    summary = (
+        f"observed order {orders.min():.4f} to {orders.max():.4f} against {expected:g} "
+        f"(within {within:g}; headroom {_fmt_headroom(headroom)}): {against}"
+    )
+    if parameters:
+        summary += f"; {parameters}"
+    _emit(record, html_body=_badge("checked", item_id, summary))
+    return orders
+
+
+def check_no_order_part(
+    item_id,
+    errors,
+    scales,
+    *,
+    part=1,
+    orders=(1, 2, 3),
+    within=0.02,
+    against,
+    parameters=None,
+    headroom_reason=None,
+):
+    """Check that an error has no part of one order in a small parameter (Richardson).
+
+    ``errors`` are computed at several scales ``s`` of the parameter (a separation, an
+    impulse). Their part of order ``part`` at the first scale is extracted by Richardson
+    extrapolation over ``orders`` (:func:`hodolib.numerics.differences.order_part`), and the
+    error at the first scale must equal what remains to within ``within`` of the largest
+    error of each case: an error of that order in the formula would fail by its whole size.
+    What the extraction leaves, the next order, must be small against ``within``.
+
+    Parameters
+    ----------
+    item_id : str
+        Catalogue id.
+    errors : array_like
+        Shape ``(len(scales), cases, ...)``: signed errors at each scale, for each case.
+    scales : array_like
+        The small parameter at each row.
+    part : float
+        The order that must be absent.
+    orders : tuple of float
+        The orders assumed in the extrapolation, as many as ``scales``.
+    within : float
+        Allowed share of each case's largest error.
+    against, parameters, headroom_reason : str
+        As for :func:`check`.
+
+    Examples
+    --------
+    >>> d = np.array([1e-3, 5e-4, 2.5e-4])
+    >>> second = np.stack([4 * d**2 - d**3, -2 * d**2], axis=1)
+    >>> check_no_order_part("culp:eq:4", second, d, against="a second-order error")
+    >>> check_no_order_part("culp:eq:4", second + 1e-2 * d[:, None], d, against="first")
+    Traceback (most recent call last):
+    ...
+    hodolib.edition.verify.VerificationError: culp:eq:4: check against first: ...
+    """
+    from hodolib.numerics.differences import order_part
+
+    errors = np.asarray(errors, dtype=float)
+    if errors.ndim < 2:
+        raise VerificationError(
+            f"{item_id}: errors must have shape (scales, cases, ...); got {errors.shape}"
+        )
+    try:
+        first = order_part(errors, scales, orders, part=part)
+    except ValueError as exc:
+        raise VerificationError(f"{item_id}: {exc}") from None
+    # Each case in units of its own largest error; one that vanishes to rounding in units
+    # of a millionth of the overall largest.
+    per_case = np.abs(errors[0]).reshape(errors.shape[1], -1).max(axis=1)
+    scale = np.maximum(per_case, 1e-6 * per_case.max()).reshape((-1,) + (1,) * (errors.ndim - 2))
+    check(
+        item_id,
+        errors[0] / scale,
+        (errors[0] - first) / scale,
+        atol=within,
+        against=f"{against}: the error at the largest scale against its part of other "
+        f"orders than {part:g}, extrapolated from {len(orders)} scales (Richardson); they "
+        f"must differ by less than {within:g} of the largest error of each case",
+        parameters=parameters,
+        headroom_reason=headroom_reason,
+    )
+
+
 def claim(item_id, holds=(), *, statement, how, bounds=None, headroom_reason=None):
     """Test a claim made in the report's prose.
 

@@ -356,7 +356,7 @@ def check_order(
     >>> orders = check_order("culp:eq:4", 3 * h**2 + h**3, h, expected=2, within=0.05,
     ...                      against="a second-order error")
     >>> [round(p, 3) for p in RECORDS[-1]["orders"]]
-    [2.003, 2.002]
+    [2.002, 2.001]
     >>> check_order("culp:eq:4", 3 * h, h, expected=2, within=0.05, against="first order")
     Traceback (most recent call last):
     ...

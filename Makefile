@@ -10,13 +10,14 @@ STAMP := $(VENV)/.installed
 # grep -v: it succeeds on empty input, so that pipefail still reports a failing pip.)
 QUIET_PIP := sed "/is ignored: it is neither a file nor a directory/d"
 
-.PHONY: help venv book figures test lint unit book-tests browser bench expect lab clean
+.PHONY: help venv book figures test lint unit book-tests browser chromium second-env bench expect lab clean
 
 help:
 	@echo "make book     build the book (executes every chapter, regenerates every figure)"
 	@echo "make test     the whole validation (lint, unit, doctests, book, built-book and browser checks)"
 	@echo "make figures  all report figures into figures/<report>/"
 	@echo "make lab      JupyterLab with jupytext: open a chapter's .md as a notebook"
+	@echo "make second-env  execute every chapter again under another numeric environment"
 	@echo "make bench    build and chapter timings"
 	@echo "make expect   raise tests/ledger_expected.json to the current ledger"
 	@echo "make clean    remove the build and the virtual environment"
@@ -36,7 +37,9 @@ $(BUILD)/.library-stamp: $(shell find hodolib -name "*.py" -o -name "*.csv") | $
 	mkdir -p $(BUILD)
 	touch $@
 
+# The chapters execute in parallel into MyST-NB's cache first; Sphinx then only renders.
 book: $(STAMP) $(BUILD)/.library-stamp
+	$(PY) -m hodolib.edition.execute book
 	$(VENV)/bin/jupyter-book build book -W -n --keep-going
 	$(PY) -m hodolib.edition.ledger $(BUILD)/ledger.json
 	@echo "The book: $(abspath $(BUILD)/html/index.html)"
@@ -57,8 +60,40 @@ unit: $(STAMP)
 book-tests: $(STAMP)
 	$(PY) -m pytest -q -m "book" tests
 
-browser: $(STAMP)
+browser: $(STAMP) chromium
 	$(PY) -m pytest -q -m "browser" tests
+
+# The browser test drives Debian's Chromium; as root it is installed here when missing.
+chromium:
+	@if command -v chromium >/dev/null 2>&1; then :; \
+	elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
+	  echo "installing Debian's chromium for the browser test"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
+	    apt-get install -y -qq --no-install-recommends chromium >/dev/null; \
+	else \
+	  echo "The browser test needs Chromium. Install it once with:"; \
+	  echo "  sudo apt-get install chromium"; \
+	  exit 1; \
+	fi
+
+# The second numeric environment: OpenBLAS on another core type, numpy's SIMD dispatch
+# narrowed, one thread. Every chapter runs again under it into a cache of its own, and every
+# item must reach the status it has in the book's ledger (every check within its bound).
+ALT_ENV := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
+ifeq ($(shell uname -m),x86_64)
+ALT_ENV += OPENBLAS_CORETYPE=Prescott "NPY_DISABLE_CPU_FEATURES=X86_V3 X86_V4 AVX512_ICL AVX512_SPR"
+else ifeq ($(shell uname -m),aarch64)
+ALT_ENV += OPENBLAS_CORETYPE=ARMV8
+endif
+
+second-env: $(STAMP)
+	test -f $(BUILD)/ledger.json || { echo "build the book first (make book)"; exit 1; }
+	$(PY) scripts/numeric_env_probe.py $(ALT_ENV)
+	rm -rf $(BUILD)/second-env
+	env $(ALT_ENV) HODOLIB_FIGURE_DIR=$(abspath $(BUILD)/second-env/figures) \
+	  $(PY) -m hodolib.edition.execute book --cache $(BUILD)/second-env/.jupyter_cache \
+	  --ledger $(BUILD)/second-env/ledger.json
+	$(PY) -m hodolib.edition.ledger $(BUILD)/second-env/ledger.json --same-statuses $(BUILD)/ledger.json
 
 test: lint unit book book-tests browser
 

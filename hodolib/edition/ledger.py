@@ -44,6 +44,25 @@ ERRATUM_KEYS = (
     "witness",
 )
 
+#: What the ledger keeps of each check: what it was compared with, what it measured, the
+#: bound, and the headroom between them (with the reason, where it is below ten).
+CHECK_KEYS = (
+    "against",
+    "parameters",
+    "claim",
+    "max_abs_error",
+    "max_rel_error",
+    "rtol",
+    "atol",
+    "n",
+    "bounds",
+    "orders",
+    "expected_order",
+    "within",
+    "headroom",
+    "headroom_reason",
+)
+
 #: Statuses in increasing order of completeness (``not-applicable`` ranks as complete).
 STATUS_RANK = {"missing": 0, "partial": 1, "erratum": 2, "verified": 2, "not-applicable": 2}
 
@@ -189,11 +208,23 @@ def _ledger_item(row, recorded):
         "reason": reason,
         "chapter": chapters.most_common(1)[0][0] if chapters else None,
         "checks": [
-            {k: r[k] for k in ("against", "parameters", "claim", "max_abs_error", "n") if k in r}
-            for _, r in recorded
-            if r["layer"] == "checked"
+            {k: r[k] for k in CHECK_KEYS if k in r} for _, r in recorded if r["layer"] == "checked"
         ],
     }
+
+
+def smallest_headroom(item):
+    """The smallest headroom (bound / measured) among an item's checks, or None.
+
+    Examples
+    --------
+    >>> smallest_headroom({"checks": [{"headroom": 40.0}, {"headroom": None}, {}]})
+    40.0
+    >>> smallest_headroom({"checks": []}) is None
+    True
+    """
+    values = [c["headroom"] for c in item["checks"] if c.get("headroom") is not None]
+    return min(values, default=None)
 
 
 def write_ledger(ledger, path):
@@ -251,6 +282,12 @@ def main(argv=None):
     )
     parser.add_argument("ledger", type=Path, help="book/_build/ledger.json")
     parser.add_argument("--write-expectation", type=Path, metavar="JSON")
+    parser.add_argument(
+        "--same-statuses",
+        type=Path,
+        metavar="JSON",
+        help="fail unless every item has the same status in this other ledger",
+    )
     args = parser.parse_args(argv)
     if not args.ledger.exists():
         parser.error(f"{args.ledger} does not exist: build the book first (make book)")
@@ -261,6 +298,33 @@ def main(argv=None):
         text = json.dumps(expectation(ledger), indent=1, sort_keys=True) + "\n"
         args.write_expectation.write_text(text, encoding="utf-8")
         print(f"expectation written to {args.write_expectation}")
+    if args.same_statuses:
+        other = json.loads(args.same_statuses.read_text(encoding="utf-8"))
+        differ = status_differences(ledger, other)
+        for line in differ:
+            print(line)
+        if differ:
+            raise SystemExit(f"{len(differ)} items differ from {args.same_statuses}")
+        print(f"every item has the status it has in {args.same_statuses}")
+
+
+def status_differences(ledger, other):
+    """Lines naming each item whose status differs between two ledgers.
+
+    Examples
+    --------
+    >>> a = build_ledger({"ch": [{"id": "culp:fig:1", "layer": "figure"}]})
+    >>> status_differences(a, a)
+    []
+    >>> status_differences(a, build_ledger({}))
+    ['culp:fig:1: verified here, missing there']
+    """
+    theirs = {i["id"]: i["status"] for i in other["items"]}
+    return [
+        f"{i['id']}: {i['status']} here, {theirs.get(i['id'], 'absent')} there"
+        for i in ledger["items"]
+        if theirs.get(i["id"]) != i["status"]
+    ]
 
 
 if __name__ == "__main__":

@@ -24,7 +24,7 @@ from sphinx.errors import ExtensionError
 from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective
 
-from hodolib.edition.ledger import REPORTS, build_ledger, write_ledger
+from hodolib.edition.ledger import REPORTS, build_ledger, smallest_headroom, write_ledger
 from hodolib.edition.verify import RECORD_MIME
 
 logger = logging.getLogger(__name__)
@@ -202,12 +202,21 @@ def _render_summary(app, fromdoc, ledger):
         for item in items:
             by_chapter[item["chapter"]].append(item)
         out.append(f"<h2 id='ledger-{report}'>{REPORT_TITLES[report]}</h2>")
-        out.append("<table class='table'><thead><tr><th>chapter</th>" + head + "</tr></thead>")
+        out.append(
+            "<table class='table'><thead><tr><th>chapter</th>"
+            + head
+            + "<th>smallest headroom</th></tr></thead>"
+        )
         out.append("<tbody>")
         for chapter in sorted(by_chapter, key=lambda c: (c is None, c or "")):
             c = Counter(i["status"] for i in by_chapter[chapter])
             name = _link(app, fromdoc, chapter, _title(app, chapter)) if chapter else "not yet"
-            out.append(f"<tr><td>{name}</td>{_counts_row(c)}</tr>")
+            least = min(
+                (h for i in by_chapter[chapter] if (h := smallest_headroom(i)) is not None),
+                default=None,
+            )
+            least = "" if least is None else f"{least:.3g}"
+            out.append(f"<tr><td>{name}</td>{_counts_row(c)}<td>{least}</td></tr>")
         out.append("</tbody></table>")
         for chapter in sorted(by_chapter, key=lambda c: (c is None, c or "")):
             label = _title(app, chapter) if chapter else "Items not yet in the book"
@@ -222,7 +231,39 @@ def _render_summary(app, fromdoc, ledger):
                     f"<td>{_layers(i)}</td><td>{html.escape(i['title'])}</td></tr>"
                 )
             out.append("</tbody></table></details>")
+    out.append(_render_low_headroom(app, fromdoc, ledger))
     out.append("</div>")
+    return "\n".join(out)
+
+
+def _render_low_headroom(app, fromdoc, ledger):
+    """The checks whose bound is within ten times what they measured, with their reasons."""
+    rows = [
+        (item, check)
+        for item in ledger["items"]
+        for check in item["checks"]
+        if check.get("headroom_reason")
+    ]
+    out = ["<h2 id='ledger-low-headroom'>Checks with headroom below ten</h2>"]
+    if not rows:
+        out.append("<p>Every check's bound is at least ten times what it measured.</p>")
+        return "\n".join(out)
+    out.append(
+        "<p>A check passes only with a bound at least ten times what it measures, so that it "
+        "passes on any CPU, BLAS kernel and thread count, unless it says why the quantity "
+        "cannot be computed more precisely. These say why.</p>"
+    )
+    out.append("<table class='table'><thead><tr><th>id</th><th>headroom</th><th>against</th>")
+    out.append("<th>why it cannot be larger</th></tr></thead><tbody>")
+    for item, check in rows:
+        headroom = check.get("headroom")
+        shown = "exact" if headroom is None else f"{headroom:.3g}"
+        out.append(
+            f"<tr><td>{_link(app, fromdoc, item['chapter'], item['id'])}</td><td>{shown}</td>"
+            f"<td>{html.escape(check.get('against', ''))}</td>"
+            f"<td>{html.escape(check['headroom_reason'])}</td></tr>"
+        )
+    out.append("</tbody></table>")
     return "\n".join(out)
 
 

@@ -15,13 +15,16 @@ import tempfile
 import time
 from pathlib import Path
 
-import yaml
 from jupyter_cache import get_cache
+
+from hodolib.edition.execute import toc_chapters
 
 ROOT = Path(__file__).resolve().parents[1]
 JB = Path(sys.executable).with_name("jupyter-book")
 TARGETS = {
+    "clean build": 240.0,
     "no-change rebuild": 20.0,
+    "one chapter changed": 60.0,
     "chapter execution": 60.0,
     "Culp Fig. 16-20 family": 30.0,
     "cw_propagate, 10^6 states": 0.5,
@@ -86,33 +89,16 @@ def propagation(n_states=10**6, n_loop=10**5):
 
 
 def build(book, env):
+    """Seconds for `make book`'s two steps: parallel execution, then Sphinx."""
     start = time.perf_counter()
-    run = subprocess.run(
+    for command in (
+        [sys.executable, "-m", "hodolib.edition.execute", str(book)],
         [str(JB), "build", str(book), "-W", "-n", "--keep-going", "-q"],
-        capture_output=True,
-        text=True,
-        env=env,
-    )
-    elapsed = time.perf_counter() - start
-    if run.returncode != 0:
-        sys.exit(f"build failed:\n{run.stdout[-3000:]}\n{run.stderr[-3000:]}")
-    return elapsed
-
-
-def toc_chapters(book):
-    """The chapter files of the table of contents, in book order."""
-    toc = yaml.safe_load((book / "_toc.yml").read_text())
-    files = []
-
-    def walk(entries):
-        for entry in entries:
-            if "file" in entry:
-                files.append(book / f"{entry['file']}.md")
-            walk(entry.get("sections", []))
-
-    for part in toc.get("parts", []):
-        walk(part["chapters"])
-    return files
+    ):
+        run = subprocess.run(command, capture_output=True, text=True, env=env)
+        if run.returncode != 0:
+            sys.exit(f"build failed:\n{run.stdout[-3000:]}\n{run.stderr[-3000:]}")
+    return time.perf_counter() - start
 
 
 def change_one_chapter(book):
@@ -146,9 +132,10 @@ def main():
         family = glued(cache, "culp/03a-results.md", "t_family")
     width = max(len(name) for name, _ in rows + chapters) + 2
     failed = False
+    print(f"on {os.cpu_count()} cores")
     print(f"{'build':{width}s} seconds")
     for name, seconds in rows:
-        target = TARGETS.get(name)
+        target = TARGETS.get(name.split(" (")[0])
         ok = target is None or seconds < target
         failed |= not ok
         note = "" if target is None else f"  (target < {target:g} s: {'ok' if ok else 'MISSED'})"

@@ -35,5 +35,6 @@ parts:
     chapters:
       - file: verification
       - file: errata
+      - file: repairs
       - file: bibliography
       - file: api

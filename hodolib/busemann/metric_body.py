@@ -96,9 +96,11 @@ def position_from_delta(e, ell, delta):
     >>> float(r), round(float(np.degrees(theta)), 9)
     (1.0, 120.0)
     """
-    e = _eccentricity(e)
-    ell = positive("ell", ell)
-    delta = finite("delta", delta)
+    return _position(_eccentricity(e), positive("ell", ell), finite("delta", delta))
+
+
+def _position(e, ell, delta):
+    """:func:`position_from_delta` for checked input."""
     e, ell, delta = np.broadcast_arrays(e, ell, delta)
     c = np.cos(delta)
     r = ell * (1.0 + e * e - 2.0 * e * c) / (2.0 * (1.0 - e * c))
@@ -196,7 +198,12 @@ def metric_body_xi_eta(e, ell, delta, psi, dv=1.0, mu=1.0):
     >>> xi.round(12), eta.round(12)
     (array([4., 0.]), array([0., 2.]))
     """
-    e, ell, delta, psi, dv, mu = _checked(e, ell, delta, psi, dv, mu)
+    return _xi_eta(*_checked(e, ell, delta, psi, dv, mu))
+
+
+def _xi_eta(e, ell, delta, psi, dv, mu):
+    """:func:`metric_body_xi_eta` for checked input."""
+    e, ell, delta, psi, dv, mu = np.broadcast_arrays(e, ell, delta, psi, dv, mu)
     a_xi, b_eta, _, _ = _semi_axes(e, ell, delta, dv, mu)
     return (a_xi * np.cos(psi))[()], (b_eta * np.sin(psi))[()]
 
@@ -227,7 +234,12 @@ def metric_body_surface(e, ell, delta, psi, dv=1.0, mu=1.0):
     >>> metric_body_surface(0.5, 2.0, 0.0, 0.0, dv=1e-3).round(9)
     array([0.00692820, 0.        , 0.00692820])
     """
-    e, ell, delta, psi, dv, mu = _checked(e, ell, delta, psi, dv, mu)
+    return _surface(*_checked(e, ell, delta, psi, dv, mu))
+
+
+def _surface(e, ell, delta, psi, dv, mu):
+    """:func:`metric_body_surface` for checked input."""
+    e, ell, delta, psi, dv, mu = np.broadcast_arrays(e, ell, delta, psi, dv, mu)
     a_xi, b_eta, _, _ = _semi_axes(e, ell, delta, dv, mu)
     xi, eta = a_xi * np.cos(psi), b_eta * np.sin(psi)
     c, s = np.cos(delta), np.sin(delta)
@@ -270,7 +282,12 @@ def metric_body_normal(e, ell, delta, psi, dv=1.0, mu=1.0):
     >>> metric_body_surface(0.0, 2.0, 0.0, np.pi / 2).round(12)
     array([ 0., -2.,  0.])
     """
-    e, ell, delta, psi, dv, mu = _checked(e, ell, delta, psi, dv, mu)
+    return _normal(*_checked(e, ell, delta, psi, dv, mu))
+
+
+def _normal(e, ell, delta, psi, dv, mu):
+    """:func:`metric_body_normal` for checked input."""
+    e, ell, delta, psi, dv, mu = np.broadcast_arrays(e, ell, delta, psi, dv, mu)
     a, b, z, scale = _semi_axes(e, ell, delta, dv, mu)
     c, s = np.cos(delta), np.sin(delta)
     cp, sp = np.cos(psi), np.sin(psi)

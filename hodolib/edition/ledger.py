@@ -42,6 +42,8 @@ ERRATUM_KEYS = (
     "corrected_text",
     "demonstration",
     "witness",
+    "origin",
+    "effect",
 )
 
 #: What the ledger keeps of each check: what it was compared with, what it measured, the
@@ -162,6 +164,8 @@ def _ledger_item(row, recorded):
     checked = layers_seen["checked"] > 0
     errata = [r for _, r in recorded if r["layer"] == "erratum"]
     na = [r for _, r in recorded if r["layer"] == "not-applicable"]
+    questions = [r for _, r in recorded if r["layer"] == "open-question"]
+    recorded = [(ch, r) for ch, r in recorded if r["layer"] != "open-question"]
     reason = None
     if na:
         if len(na) != len(recorded):
@@ -207,6 +211,10 @@ def _ledger_item(row, recorded):
         "erratum": erratum,
         "reason": reason,
         "chapter": chapters.most_common(1)[0][0] if chapters else None,
+        "repairs": [
+            rep for _, r in recorded if r["layer"] == "transcribed" for rep in r.get("repairs", [])
+        ],
+        "open_questions": [{"question": q["question"], "tried": q["tried"]} for q in questions],
         "checks": [
             {k: r[k] for k in CHECK_KEYS if k in r} for _, r in recorded if r["layer"] == "checked"
         ],

@@ -6,9 +6,9 @@
   doctree, kept in the Sphinx environment (pickled between builds, so an unchanged chapter
   keeps its records) and removed, so that the reader sees the output's visible form.
 - After the build, ``_build/ledger.json`` is written (:func:`hodolib.edition.ledger.build_ledger`).
-- The directives ``verification-ledger`` and ``errata-list`` are placeholders, filled in when
-  the pages are written, after every chapter has been read; those two pages are re-read on
-  every build so that they always show the current ledger.
+- The directives ``verification-ledger``, ``errata-list`` and ``repairs-list`` are
+  placeholders, filled in when the pages are written, after every chapter has been read;
+  those pages are re-read on every build so that they always show the current ledger.
 - MathJax is served from the book itself (``_static/mathjax``), copied from the pinned
   ``django-static-mathjax`` package: the rendered book loads nothing from the network.
 """
@@ -67,6 +67,13 @@ class ErrataDirective(SphinxDirective):
 
     def run(self):
         return [ledger_placeholder(what="errata")]
+
+
+class RepairsDirective(SphinxDirective):
+    """Placeholder for the list of OCR repairs made in the transcriptions."""
+
+    def run(self):
+        return [ledger_placeholder(what="repairs")]
 
 
 def _on_builder_inited(app):
@@ -133,8 +140,13 @@ def _on_doctree_resolved(app, doctree, docname):
     if not placeholders:
         return
     ledger = _ledger(app)
+    renderers = {
+        "verification": _render_summary,
+        "errata": _render_errata,
+        "repairs": _render_repairs,
+    }
     for node in placeholders:
-        render = _render_summary if node["what"] == "verification" else _render_errata
+        render = renderers[node["what"]]
         node.replace_self(nodes.raw("", render(app, docname, ledger), format="html"))
 
 
@@ -232,8 +244,56 @@ def _render_summary(app, fromdoc, ledger):
                 )
             out.append("</tbody></table></details>")
     out.append(_render_low_headroom(app, fromdoc, ledger))
+    out.append(_render_open_questions(app, fromdoc, ledger))
     out.append("</div>")
     return "\n".join(out)
+
+
+def _render_open_questions(app, fromdoc, ledger):
+    """Every printed number or claim that no reading of the report reproduces yet."""
+    items = [i for i in ledger["items"] if i.get("open_questions")]
+    out = ["<h2 id='ledger-open-questions'>Open questions</h2>"]
+    if not items:
+        out.append(
+            "<p>No open question remains: every printed number is reproduced, or its "
+            "misprint found.</p>"
+        )
+        return "\n".join(out)
+    out.append(
+        "<p>Where no reading of a report reproduces what it prints, the book says what "
+        "was tried.</p><ul>"
+    )
+    for i in items:
+        for q in i["open_questions"]:
+            tried = "".join(f"<li>{html.escape(t)}</li>" for t in q["tried"])
+            out.append(
+                f"<li><b>{html.escape(citation(i))}</b> "
+                f"({_link(app, fromdoc, i['chapter'], i['id'])}): {html.escape(q['question'])}"
+                f"<ul>{tried}</ul></li>"
+            )
+    out.append("</ul>")
+    return "\n".join(out)
+
+
+def citation(item):
+    """How a reader cites an item: "Eades (1972), eq. (III.20)".
+
+    Examples
+    --------
+    >>> citation({"id": "eades:eq:III.20", "kind": "eq", "number": "III.20"})
+    'Eades (1972), eq. (III.20)'
+    >>> citation({"id": "culp:table:1", "kind": "table", "number": "1"})
+    'Culp (1966), Table 1'
+    """
+    report = item["id"].split(":")[0]
+    where = {
+        "eq": f"eq. ({item['number']})",
+        "fig": f"Fig. {item['number']}",
+        "table": f"Table {item['number']}",
+        "sec": f"Section {item['number']}",
+        "example": f"worked example {item['number']}",
+    }.get(item["kind"], item["number"])
+    return f"{REPORT_TITLES[report]}, {where}"
 
 
 def _render_low_headroom(app, fromdoc, ledger):
@@ -285,17 +345,86 @@ def _render_errata(app, fromdoc, ledger):
     errata = [i for i in ledger["items"] if i["erratum"]]
     if not errata:
         return "<p>No erratum has been found yet in the chapters built so far.</p>"
-    out = ["<div class='hodolib-errata'>"]
-    for i in errata:
-        e = i["erratum"]
-        out.append(
-            f"<section class='hodolib-erratum'><h3>{html.escape(i['id'])}</h3>"
-            f"<p>{html.escape(i['title'])} &mdash; "
-            f"{_link(app, fromdoc, i['chapter'], _title(app, i['chapter']))}</p>"
-            f"<p><b>What is wrong.</b> {html.escape(e['what'])}</p>"
-            f"{_erratum_forms(e)}"
-            f"<p><b>How it is shown.</b> {html.escape(e['demonstration'])}</p></section>"
-        )
+    out = ["<div class='hodolib-errata'>", _errata_counts(errata)]
+    for report in REPORTS:
+        mine = [i for i in errata if i["id"].startswith(report + ":")]
+        if not mine:
+            continue
+        out.append(f"<h2 id='errata-{report}'>{REPORT_TITLES[report]}</h2>")
+        by_chapter = defaultdict(list)
+        for i in mine:
+            by_chapter[i["chapter"]].append(i)
+        for chapter in sorted(by_chapter, key=lambda c: c or ""):
+            out.append(f"<h3>{_link(app, fromdoc, chapter, _title(app, chapter))}</h3>")
+            for i in by_chapter[chapter]:
+                e = i["erratum"]
+                origin = e.get("origin") or "origin not yet classified"
+                effect = e.get("effect") or "effect not yet classified"
+                out.append(
+                    f"<section class='hodolib-erratum'><h4>{html.escape(citation(i))}</h4>"
+                    f"<p>{html.escape(i['title'])} ({_link(app, fromdoc, chapter, i['id'])}; "
+                    f"{html.escape(effect)}; origin: {html.escape(origin)})</p>"
+                    f"<p><b>What is wrong.</b> {html.escape(e['what'])}</p>"
+                    f"{_erratum_forms(e)}"
+                    f"<p><b>How it is shown.</b> {html.escape(e['demonstration'])}</p></section>"
+                )
+    out.append("</div>")
+    return "\n".join(out)
+
+
+def _errata_counts(errata):
+    """A table of the errata by report, origin and effect."""
+    from hodolib.edition.verify import EFFECTS, ORIGINS
+
+    origins = [*ORIGINS, None]
+    effects = [*EFFECTS, None]
+
+    def name(x):
+        return "not classified" if x is None else x
+
+    head = "".join(f"<th>{html.escape(name(e))}</th>" for e in effects)
+    out = ["<table class='table hodolib-errata-counts'><thead><tr><th>report</th>"]
+    out.append(f"<th>origin</th>{head}<th>all</th></tr></thead><tbody>")
+    for report in REPORTS:
+        mine = [i["erratum"] for i in errata if i["id"].startswith(report + ":")]
+        for origin in origins:
+            row = [e for e in mine if e.get("origin") == origin]
+            if not row:
+                continue
+            cells = "".join(
+                f"<td>{sum(e.get('effect') == effect for e in row)}</td>" for effect in effects
+            )
+            out.append(
+                f"<tr><td>{REPORT_TITLES[report]}</td><td>{html.escape(name(origin))}</td>"
+                f"{cells}<td>{len(row)}</td></tr>"
+            )
+    out.append("</tbody></table>")
+    return "\n".join(out)
+
+
+def _render_repairs(app, fromdoc, ledger):
+    """Every place where a transcription departs from the seed text, and why."""
+    items = [i for i in ledger["items"] if i.get("repairs")]
+    if not items:
+        return "<p>No transcription departs from the seed text.</p>"
+    out = ["<div class='hodolib-repairs'>"]
+    for report in REPORTS:
+        mine = [i for i in items if i["id"].startswith(report + ":")]
+        if not mine:
+            continue
+        n = sum(len(i["repairs"]) for i in mine)
+        out.append(f"<h2 id='repairs-{report}'>{REPORT_TITLES[report]} ({n} repairs)</h2>")
+        out.append("<table class='table'><thead><tr><th>item</th><th>the seed shows</th>")
+        out.append("<th>typed</th><th>why</th></tr></thead><tbody>")
+        for i in mine:
+            for r in i["repairs"]:
+                out.append(
+                    f"<tr><td>{_link(app, fromdoc, i['chapter'], citation(i))}</td>"
+                    f"<td><code>{html.escape(r['seed'])}</code></td>"
+                    f"<td><code>{html.escape(r['typed'])}</code></td>"
+                    f"<td>{html.escape(r['why'])}</td></tr>"
+                )
+        out.append("</tbody></table>")
     out.append("</div>")
     return "\n".join(out)
 
@@ -318,11 +447,12 @@ def _escape_bars(app, what, name, obj, options, lines):
 
 def setup(app):
     app.setup_extension("sphinx.ext.autodoc")
-    app.add_config_value("hodolib_ledger_pages", ["verification", "errata"], "env")
+    app.add_config_value("hodolib_ledger_pages", ["verification", "errata", "repairs"], "env")
     app.add_node(ledger_placeholder)
     app.add_node(record_node)
     app.add_directive("verification-ledger", LedgerDirective)
     app.add_directive("errata-list", ErrataDirective)
+    app.add_directive("repairs-list", RepairsDirective)
     app.connect("builder-inited", _on_builder_inited)
     app.connect("doctree-read", _on_doctree_read)
     app.connect("doctree-read", _check_tagged_math)

@@ -39,6 +39,15 @@ RECORD_MIME = "application/vnd.hodolib.record+json"
 #: Records made in this process, in order (the notebook outputs are the durable copy).
 RECORDS = []
 
+#: Where an erratum comes from (the book's errata rule): "misprint or OCR" when the evidence
+#: cannot decide between the typesetting and the scan, "author" when the error carries into
+#: later results of the report.
+ORIGINS = ("misprint or OCR", "author")
+
+#: What an erratum does: a result of the report changes, a symbol or sign slips without
+#: changing any result the report goes on to use, or a claim of the prose is false.
+EFFECTS = ("changed result", "notation slip", "false claim")
+
 
 class VerificationError(AssertionError):
     """A verification layer failed: the report, the derivation or the check disagree."""
@@ -48,7 +57,7 @@ class VerificationError(AssertionError):
 # layer 1: transcription
 
 
-def transcribe(item_id, expr, *, definition=False, note=None):
+def transcribe(item_id, expr, *, definition=False, note=None, repair=None):
     """Record an equation as the report prints it and display it with the report's number.
 
     Parameters
@@ -60,7 +69,13 @@ def transcribe(item_id, expr, *, definition=False, note=None):
     definition : bool
         The item is a definition: layers 1 and 3 make it verified, with no derivation.
     note : str, optional
-        What was repaired in the OCR text, if anything.
+        How the printed form is read, where that needs saying (a convention, an ambiguous
+        inverse tangent); never a correction.
+    repair : dict or list of dict, optional
+        Where the seed text is visibly garbled (impossible glyphs, split or merged lines,
+        symbols lost in the layout), each repair as ``{"seed": what the seed text shows,
+        "typed": what was typed, "why": why that is what the page prints}``. A formula that
+        reads cleanly and is wrong is not repaired: it is an erratum (:func:`erratum`).
 
     Returns
     -------
@@ -74,8 +89,14 @@ def transcribe(item_id, expr, *, definition=False, note=None):
     >>> eq4 = transcribe("culp:eq:4", sp.Eq(v**2, 2*mu*(1/r - 1/ell)))
     >>> RECORDS[-1]["layer"], RECORDS[-1]["id"]
     ('transcribed', 'culp:eq:4')
+    >>> _ = transcribe("culp:eq:4", sp.Eq(v**2, 2*mu*(1/r - 1/ell)),
+    ...                repair={"seed": "v2 = 2p(l/r - 1/l)", "typed": "v**2 = 2 mu (1/r - 1/l)",
+    ...                        "why": "superscript and Greek letter lost in the scan"})
+    >>> RECORDS[-1]["repairs"][0]["seed"]
+    'v2 = 2p(l/r - 1/l)'
     """
     item = catalogue_item(item_id)
+    repairs = _repairs(item_id, repair)
     parts = _as_list(expr)
     for part in parts:
         if not isinstance(part, (sp.Basic, sp.Eq)):
@@ -89,10 +110,15 @@ def transcribe(item_id, expr, *, definition=False, note=None):
         "definition": bool(definition),
         "latex": latex,
         "note": note,
+        "repairs": repairs,
     }
     caption = f"Transcribed from the report{' (a definition)' if definition else ''}"
     if note:
         caption += f"; {note}"
+    for r in repairs:
+        caption += (
+            f"; OCR repaired: the seed shows {r['seed']!r}, typed {r['typed']!r} ({r['why']})"
+        )
     _emit(record, html_body=_math_html(latex, caption))
     return expr
 
@@ -148,7 +174,18 @@ def derive(item_id, derived, printed, *, how, subs=None):
     _emit(record, html_body=_badge("derived", item_id, f"proved equal to the printed form: {how}"))
 
 
-def erratum(item_id, *, printed, corrected, derived, what, demonstration, subs=None):
+def erratum(
+    item_id,
+    *,
+    printed,
+    corrected,
+    derived,
+    what,
+    demonstration,
+    origin=None,
+    effect=None,
+    subs=None,
+):
     """Record that the printed form is wrong: prove the derivation gives the corrected form.
 
     The record is made only if sympy proves ``derived == corrected`` and the printed form
@@ -164,6 +201,10 @@ def erratum(item_id, *, printed, corrected, derived, what, demonstration, subs=N
         What is wrong, in words.
     demonstration : str
         How the error is shown (typically a numerical check that decides between them).
+    origin : {"misprint or OCR", "author"}
+        See :data:`ORIGINS`.
+    effect : {"changed result", "notation slip"}
+        See :data:`EFFECTS`.
     subs : dict, optional
         Substitutions applied before the comparisons.
 
@@ -178,6 +219,7 @@ def erratum(item_id, *, printed, corrected, derived, what, demonstration, subs=N
     hodolib.edition.verify.VerificationError: culp:eq:5: the printed form equals the derived ...
     """
     catalogue_item(item_id)
+    _classify(item_id, origin, effect, EFFECTS[:2])
     for k, (d, c) in enumerate(_pairs(item_id, derived, corrected, subs)):
         if not _proven_equal(d, c):
             raise VerificationError(
@@ -209,6 +251,8 @@ def erratum(item_id, *, printed, corrected, derived, what, demonstration, subs=N
         "what": what,
         "demonstration": demonstration,
         "witness": witness,
+        "origin": origin,
+        "effect": effect,
     }
     body = (
         f"<div class='hodolib-erratum'><p><b>Erratum</b> <code>{html.escape(item_id)}</code>: "
@@ -545,7 +589,15 @@ def claim(item_id, holds=(), *, statement, how, bounds=None, headroom_reason=Non
 
 
 def claim_erratum(
-    item_id, *, printed, corrected, printed_holds, corrected_holds, what, demonstration
+    item_id,
+    *,
+    printed,
+    corrected,
+    printed_holds,
+    corrected_holds,
+    what,
+    demonstration,
+    origin=None,
 ):
     """Record that a claim in the report's prose is false, and what holds instead.
 
@@ -564,6 +616,8 @@ def claim_erratum(
         What is wrong, in words.
     demonstration : str
         The cases tested and how.
+    origin : {"misprint or OCR", "author"}
+        See :data:`ORIGINS` (the effect of a false claim is ``"false claim"``).
 
     Examples
     --------
@@ -578,6 +632,7 @@ def claim_erratum(
     hodolib.edition.verify.VerificationError: culp:sec:II.b: the printed claim holds in every ...
     """
     catalogue_item(item_id)
+    _classify(item_id, origin, "false claim", EFFECTS[2:])
     p = np.asarray(printed_holds)
     c = np.asarray(corrected_holds)
     if p.dtype != bool or c.dtype != bool or p.size == 0 or c.size == 0:
@@ -598,6 +653,8 @@ def claim_erratum(
         "corrected_text": corrected,
         "demonstration": demonstration,
         "witness": {"printed_fails": int((~p).sum()), "cases": int(p.size)},
+        "origin": origin,
+        "effect": "false claim",
     }
     body = (
         f"<div class='hodolib-erratum'><p><b>Erratum</b> <code>{html.escape(item_id)}</code>: "
@@ -656,6 +713,44 @@ def figure(item_id, fig, *, parameters):
     )
 
 
+def open_question(item_id, *, question, tried):
+    """Record a printed number or claim that no reading of the report reproduces.
+
+    An open question is a finding to chase, not a place to stop: each records what was
+    tried (other conventions, misprints elsewhere, other set-ups). The verification page
+    lists them all.
+
+    Parameters
+    ----------
+    item_id : str
+        Catalogue id.
+    question : str
+        What does not come out, and by how much.
+    tried : list of str
+        Each reading tried, with what it gave.
+
+    Examples
+    --------
+    >>> open_question("culp:eq:63", question="e_d = .920 is not reproduced",
+    ...               tried=["the printed inputs: .9192", "the exact construction: .922"])
+    >>> RECORDS[-1]["layer"]
+    'open-question'
+    >>> open_question("culp:eq:63", question="q", tried=[])
+    Traceback (most recent call last):
+    ...
+    hodolib.edition.verify.VerificationError: culp:eq:63: an open question must say what was tried
+    """
+    catalogue_item(item_id)
+    tried = [t for t in tried if t and t.strip()]
+    if not tried:
+        raise VerificationError(f"{item_id}: an open question must say what was tried")
+    record = {"id": item_id, "layer": "open-question", "question": question, "tried": tried}
+    _emit(
+        record,
+        html_body=_badge("open question", item_id, f"{question} (tried: " + "; ".join(tried) + ")"),
+    )
+
+
 def not_applicable(item_id, reason):
     """Record that an item has nothing to verify, with the reason.
 
@@ -679,6 +774,27 @@ def not_applicable(item_id, reason):
 
 #: Smallest headroom (bound / measured) a check may have without saying why.
 MIN_HEADROOM = 10.0
+
+
+def _repairs(item_id, repair):
+    """The OCR repairs of a transcription as a list of complete dictionaries."""
+    repairs = [] if repair is None else [repair] if isinstance(repair, dict) else list(repair)
+    for r in repairs:
+        missing = [k for k in ("seed", "typed", "why") if not str(r.get(k, "")).strip()]
+        if missing:
+            raise VerificationError(
+                f"{item_id}: an OCR repair needs what the seed shows, what was typed and why; "
+                f"missing {', '.join(missing)}"
+            )
+    return [{k: str(r[k]) for k in ("seed", "typed", "why")} for r in repairs]
+
+
+def _classify(item_id, origin, effect, effects):
+    """Refuse an origin or effect of an erratum outside the book's classes."""
+    if origin is not None and origin not in ORIGINS:
+        raise VerificationError(f"{item_id}: origin must be one of {ORIGINS}; got {origin!r}")
+    if effect is not None and effect not in effects:
+        raise VerificationError(f"{item_id}: effect must be one of {effects}; got {effect!r}")
 
 
 def _headroom(bound, err):

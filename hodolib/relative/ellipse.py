@@ -32,6 +32,7 @@ __all__ = [
     "along_track_drift",
     "centred_ellipse_state",
     "ellipse_centre",
+    "equal_period_along_track_rate",
     "ellipse_phase",
     "ellipse_semi_axes",
     "relative_velocity_centre",
@@ -230,6 +231,58 @@ def no_drift_along_track_rate(xi_0):
     array([-0.002,  0.004])
     """
     return -2.0 * finite("xi_0", xi_0)
+
+
+def equal_period_along_track_rate(state0):
+    """Initial along-track rate ``eta'_0`` that gives the interceptor exactly the target's
+    semi-major axis, so its period: the exact no-drift condition.
+
+    The target is on the circular orbit of unit radius and unit speed (``mu = 1``). The
+    interceptor at ``(1 + xi_0, eta_0, zeta_0)`` has the inertial velocity ``(xi'_0 -
+    eta_0, 1 + xi_0 + eta'_0, zeta'_0)`` (the relative velocity plus the frame's rotation),
+    and its semi-major axis is 1 when its speed squared is ``2 / r_I - 1`` (vis-viva)::
+
+        eta'_0 = sqrt(2 / r_I - 1 - (xi'_0 - eta_0)**2 - zeta'_0**2) - (1 + xi_0)
+
+    the prograde root. Its first-order part is :func:`no_drift_along_track_rate`; the two
+    differ at second order in the separation.
+
+    Parameters
+    ----------
+    state0 : array_like
+        Dimensionless initial states, shape (..., 6); their ``eta'_0`` is not used.
+
+    Returns
+    -------
+    ndarray
+        ``eta'_0``, shape ``state0.shape[:-1]``.
+
+    Raises
+    ------
+    ValueError
+        If no prograde orbit of the target's semi-major axis passes through the state
+        (the radicand is not positive).
+
+    Examples
+    --------
+    >>> rate = equal_period_along_track_rate([1e-3, 0, 0, 0, 0, 0])
+    >>> round(float(rate), 12), float(no_drift_along_track_rate(1e-3))
+    (-0.0019995005, -0.002)
+    >>> equal_period_along_track_rate([1.5, 0, 0, 0, 0, 0])
+    Traceback (most recent call last):
+    ...
+    ValueError: no orbit of the target's semi-major axis passes through the state at index 0
+    """
+    state0 = vectors("state0", state0, dims=(6,))
+    xi, eta, zeta, xip, _, zetap = np.moveaxis(state0, -1, 0)
+    radius = np.sqrt((1.0 + xi) ** 2 + eta**2 + zeta**2)
+    radicand = 2.0 / radius - 1.0 - (xip - eta) ** 2 - zetap**2
+    if (radicand <= 0).any():
+        k = int(np.flatnonzero(np.ravel(radicand <= 0))[0])
+        raise ValueError(
+            f"no orbit of the target's semi-major axis passes through the state at index {k}"
+        )
+    return np.sqrt(radicand) - (1.0 + xi)
 
 
 def centred_ellipse_state(xi_0, xip_0):

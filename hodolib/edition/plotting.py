@@ -7,6 +7,7 @@ tolerance across machines. :data:`BOOK_STYLE` is the style every figure is drawn
 """
 
 import io
+import json
 import os
 from pathlib import Path
 
@@ -66,8 +67,13 @@ def figure_path(item_id):
     return figure_dir() / report / f"fig-{number}.png"
 
 
-def save_figure(fig, path):
+def save_figure(fig, path, *, equal_aspect=False):
     """Write ``fig`` as a deterministic PNG to ``path`` and return the bytes written.
+
+    Beside it, ``<name>.layout.json`` holds what a reader sees of the layout
+    (:func:`hodolib.edition.figure_layout.layout_report`), and whether the figure shows
+    shapes, whose panels must then have equal scales (``equal_aspect``); the test suite
+    reads these over the whole committed set.
 
     Examples
     --------
@@ -79,7 +85,12 @@ def save_figure(fig, path):
     >>> p = pathlib.Path(tempfile.mkdtemp()) / "a.png"
     >>> save_figure(fig, p) == save_figure(fig, p)
     True
+    >>> sorted(json.loads(p.with_suffix(".layout.json").read_text()))
+    ['equal_aspect', 'legends_over_data', 'outside', 'overlaps', 'panels']
     """
+    from hodolib.edition.figure_layout import layout_report
+
+    report = {"equal_aspect": bool(equal_aspect), **layout_report(fig)}
     buf = io.BytesIO()
     # No software/date metadata: the file depends on the drawing alone.
     fig.savefig(buf, format="png", dpi=FIGURE_DPI, metadata={"Software": None})
@@ -87,7 +98,21 @@ def save_figure(fig, path):
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_bytes(png)
+    path.with_suffix(".layout.json").write_text(
+        json.dumps(_rounded(report), indent=1, sort_keys=True) + "\n", encoding="utf-8"
+    )
     return png
+
+
+def _rounded(x):
+    """Floats to three decimals, so that the layout file does not churn in the last bits."""
+    if isinstance(x, float):
+        return round(x, 3)
+    if isinstance(x, dict):
+        return {k: _rounded(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_rounded(v) for v in x]
+    return x
 
 
 def draw_conic(ax, points, *, height=0.0, **style):

@@ -672,11 +672,13 @@ def claim_erratum(
 # figures and items with nothing to verify
 
 
-def figure(item_id, fig, *, parameters):
+def figure(item_id, fig, *, parameters, equal_aspect=False):
     """Save a regenerated report figure deterministically, display it once and close it.
 
-    The file is ``<figure dir>/<report>/fig-<number>.png``; see
-    :func:`hodolib.edition.plotting.figure_dir`.
+    The file is ``<figure dir>/<report>/fig-<number>.png``, with its layout report beside
+    it; see :func:`hodolib.edition.plotting.figure_dir` and
+    :func:`hodolib.edition.plotting.save_figure`. ``equal_aspect`` declares that the figure
+    shows shapes (ellipses, arches, orbits), whose panels must have equal scales.
 
     Examples
     --------
@@ -696,7 +698,7 @@ def figure(item_id, fig, *, parameters):
     if item["kind"] != "fig":
         raise VerificationError(f"{item_id} is a {item['kind']}, not a figure")
     path = figure_path(item_id)
-    png = save_figure(fig, path)
+    png = save_figure(fig, path, equal_aspect=equal_aspect)
     import matplotlib.pyplot as plt
 
     plt.close(fig)

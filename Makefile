@@ -10,7 +10,7 @@ STAMP := $(VENV)/.installed
 # grep -v: it succeeds on empty input, so that pipefail still reports a failing pip.)
 QUIET_PIP := sed "/is ignored: it is neither a file nor a directory/d"
 
-.PHONY: help venv book figures test lint unit book-tests browser chromium second-env bench expect lab clean
+.PHONY: help venv book figures test lint unit book-tests browser chromium second-env mutate bench expect lab clean
 
 help:
 	@echo "make book     build the book (executes every chapter, regenerates every figure)"
@@ -18,6 +18,7 @@ help:
 	@echo "make figures  all report figures into figures/<report>/"
 	@echo "make lab      JupyterLab with jupytext: open a chapter's .md as a notebook"
 	@echo "make second-env  execute every chapter again under another numeric environment"
+	@echo "make mutate   the mutation test: misprinted transcriptions must fail their own items"
 	@echo "make bench    build and chapter timings"
 	@echo "make expect   raise tests/ledger_expected.json to the current ledger"
 	@echo "make clean    remove the build and the virtual environment"
@@ -94,6 +95,12 @@ second-env: $(STAMP)
 	  $(PY) -m hodolib.edition.execute book --cache $(BUILD)/second-env/.jupyter_cache \
 	  --ledger $(BUILD)/second-env/ledger.json
 	$(PY) -m hodolib.edition.ledger $(BUILD)/second-env/ledger.json --same-statuses $(BUILD)/ledger.json
+
+# The mutation test of the ledger: perturbed transcriptions must fail their own items.
+# `make mutate` draws five items a chapter; MUTATE_ARGS="--all" takes every one.
+MUTATE_ARGS ?= --per-chapter 5
+mutate: $(STAMP)
+	$(PY) scripts/mutate.py $(MUTATE_ARGS)
 
 test: lint unit book book-tests browser
 

@@ -25,6 +25,7 @@ ledger. Outside a notebook the records are kept in :data:`RECORDS` only.
 
 import base64
 import html
+import os
 import random
 import re
 
@@ -120,7 +121,40 @@ def transcribe(item_id, expr, *, definition=False, note=None, repair=None):
             f"; OCR repaired: the seed shows {r['seed']!r}, typed {r['typed']!r} ({r['why']})"
         )
     _emit(record, html_body=_math_html(latex, caption))
+    if os.environ.get(MUTATE_ENV) == item_id:
+        return mutant(expr)
     return expr
+
+
+#: The environment variable naming the one item whose transcription is perturbed: the
+#: mutation test of the ledger (``scripts/mutate.py``) sets it for one execution of a
+#: chapter, and that item's own derivation or check must then fail.
+MUTATE_ENV = "HODOLIB_MUTATE"
+
+
+def mutant(expr):
+    """A perturbed copy of a printed form: what a misprint would have made of it.
+
+    The right side of an equation (or the expression) is scaled by 8/7; a side that is zero
+    gets a term instead. In a list the first part is perturbed.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> mutant(sp.Eq(y, 2 * x))
+    Eq(y, 16*x/7)
+    >>> mutant([sp.Eq(y, 0), x])
+    [Eq(y, 1/7), x]
+    """
+    if isinstance(expr, (list, tuple)):
+        return type(expr)([mutant(expr[0]), *expr[1:]])
+    if isinstance(expr, sp.Eq):
+        return sp.Eq(expr.lhs, _scaled(expr.rhs))
+    return _scaled(expr)
+
+
+def _scaled(e):
+    return e * sp.Rational(8, 7) if e != 0 else e + sp.Rational(1, 7)
 
 
 # --------------------------------------------------------------------------------------

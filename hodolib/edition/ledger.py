@@ -63,6 +63,7 @@ CHECK_KEYS = (
     "within",
     "headroom",
     "headroom_reason",
+    "kind",
 )
 
 #: Statuses in increasing order of completeness (``not-applicable`` ranks as complete).
@@ -217,6 +218,11 @@ def _ledger_item(row, recorded):
         "open_questions": [{"question": q["question"], "tried": q["tried"]} for q in questions],
         "checks": [
             {k: r[k] for k in CHECK_KEYS if k in r} for _, r in recorded if r["layer"] == "checked"
+        ],
+        "consistency": [
+            {k: r[k] for k in CHECK_KEYS if k in r}
+            for _, r in recorded
+            if r["layer"] == "consistency"
         ],
     }
 

@@ -189,7 +189,15 @@ def _layers(item):
     for name, value in item["layers"].items():
         if value is None:
             continue
-        marks.append(f"<span class='layer-{'yes' if value else 'no'}'>{name}</span>")
+        label = name
+        if name == "checked":
+            # what the checks compared with: integration, finite differences, ...
+            kinds = sorted({c["kind"] for c in item["checks"] if c.get("kind")})
+            if kinds:
+                label += f" ({', '.join(kinds)})"
+        marks.append(f"<span class='layer-{'yes' if value else 'no'}'>{html.escape(label)}</span>")
+    if item.get("consistency"):
+        marks.append("<span class='layer-consistency'>consistency</span>")
     return " ".join(marks)
 
 

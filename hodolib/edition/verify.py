@@ -45,6 +45,16 @@ RECORDS = []
 #: later results of the report.
 ORIGINS = ("misprint or OCR", "author")
 
+#: The kinds of reference a check compares with. The first four are independent of the
+#: closed form checked; the last is a consistency check, not a check against physics.
+REFERENCE_KINDS = (
+    "integration",
+    "finite differences",
+    "independent library",
+    "construction",
+    "same formula",
+)
+
 #: What an erratum does: a result of the report changes, a symbol or sign slips without
 #: changing any result the report goes on to use, or a claim of the prose is false.
 EFFECTS = ("changed result", "notation slip", "false claim")
@@ -313,6 +323,7 @@ def check(
     rtol=0.0,
     atol=0.0,
     against,
+    kind=None,
     parameters=None,
     headroom_reason=None,
 ):
@@ -334,6 +345,10 @@ def check(
         Tolerances; at least one must be positive unless the values are exact integers.
     against : str
         What the independent computation is.
+    kind : str
+        What kind of reference it is, one of :data:`REFERENCE_KINDS`. Only the first four
+        check the item against physics; ``"same formula"`` (the same closed form in another
+        form, or a library function that holds it) is recorded as a consistency check.
     parameters : str, optional
         The parameter sets used.
     headroom_reason : str, optional
@@ -355,6 +370,7 @@ def check(
     hodolib.edition.verify.VerificationError: culp:eq:4: headroom 2 (bound / error) is below 10 ...
     """
     catalogue_item(item_id)
+    _reference_kind(item_id, kind)
     c = np.asarray(computed, dtype=float)
     r = np.asarray(reference, dtype=float)
     if c.shape != r.shape:
@@ -379,7 +395,8 @@ def check(
     _require_headroom(item_id, headroom, headroom_reason, f"check against {against}")
     record = {
         "id": item_id,
-        "layer": "checked",
+        "layer": "consistency" if kind == "same formula" else "checked",
+        "kind": kind,
         "against": against,
         "parameters": parameters,
         "n": int(c.size),
@@ -401,7 +418,16 @@ def check(
 
 
 def check_order(
-    item_id, errors, scales, *, expected, within, against, parameters=None, headroom_reason=None
+    item_id,
+    errors,
+    scales,
+    *,
+    expected,
+    within,
+    against,
+    kind=None,
+    parameters=None,
+    headroom_reason=None,
 ):
     """Check the observed order of convergence of an error as a small parameter shrinks.
 
@@ -420,7 +446,7 @@ def check_order(
     expected, within : float
         The order the theory gives, and the allowed deviation (from the next term of the
         error's expansion, say so in ``against``).
-    against, parameters, headroom_reason : str
+    against, kind, parameters, headroom_reason : str
         As for :func:`check`.
 
     Returns
@@ -443,6 +469,7 @@ def check_order(
     from hodolib.numerics.differences import observed_order
 
     catalogue_item(item_id)
+    _reference_kind(item_id, kind)
     try:
         orders = observed_order(errors, scales)
     except ValueError as exc:
@@ -457,7 +484,8 @@ def check_order(
     _require_headroom(item_id, headroom, headroom_reason, f"the order check against {against}")
     record = {
         "id": item_id,
-        "layer": "checked",
+        "layer": "consistency" if kind == "same formula" else "checked",
+        "kind": kind,
         "against": against,
         "parameters": parameters,
         "n": int(orders.size),
@@ -486,6 +514,7 @@ def check_no_order_part(
     orders=(1, 2, 3),
     within=0.02,
     against,
+    kind=None,
     parameters=None,
     headroom_reason=None,
 ):
@@ -512,7 +541,7 @@ def check_no_order_part(
         The orders assumed in the extrapolation, as many as ``scales``.
     within : float
         Allowed share of each case's largest error.
-    against, parameters, headroom_reason : str
+    against, kind, parameters, headroom_reason : str
         As for :func:`check`.
 
     Examples
@@ -548,12 +577,13 @@ def check_no_order_part(
         against=f"{against}: the error at the largest scale against its part of other "
         f"orders than {part:g}, extrapolated from {len(orders)} scales (Richardson); they "
         f"must differ by less than {within:g} of the largest error of each case",
+        kind=kind,
         parameters=parameters,
         headroom_reason=headroom_reason,
     )
 
 
-def claim(item_id, holds=(), *, statement, how, bounds=None, headroom_reason=None):
+def claim(item_id, holds=(), *, statement, how, kind=None, bounds=None, headroom_reason=None):
     """Test a claim made in the report's prose.
 
     Every entry of ``holds`` must be true, and every numeric threshold the test needs is
@@ -568,6 +598,8 @@ def claim(item_id, holds=(), *, statement, how, bounds=None, headroom_reason=Non
         Conditions with no numeric threshold (an ordering, a sign, a count).
     statement, how : str
         The claim as tested, and how it was tested.
+    kind : str, optional
+        The kind of the computation the claim is tested on, as for :func:`check`.
     bounds : dict, optional
         ``name: (measured, bound)`` requires ``max |measured| <= bound``;
         ``name: (measured, ">=", bound)`` requires ``min measured >= bound > 0``. The
@@ -593,6 +625,7 @@ def claim(item_id, holds=(), *, statement, how, bounds=None, headroom_reason=Non
     hodolib.edition.verify.VerificationError: culp:sec:I.c: headroom 1.5 (bound / error) is ...
     """
     catalogue_item(item_id)
+    _reference_kind(item_id, kind)
     h = np.atleast_1d(np.asarray(holds, dtype=bool if np.size(holds) == 0 else None))
     if h.dtype != bool:
         raise VerificationError(f"{item_id}: claim needs booleans; got dtype {h.dtype}")
@@ -608,7 +641,8 @@ def claim(item_id, holds=(), *, statement, how, bounds=None, headroom_reason=Non
     n = int(h.size) + sum(b["n"] for b in measured)
     record = {
         "id": item_id,
-        "layer": "checked",
+        "layer": "consistency" if kind == "same formula" else "checked",
+        "kind": kind,
         "claim": statement,
         "against": how,
         "n": n,
@@ -823,6 +857,11 @@ def _repairs(item_id, repair):
                 f"missing {', '.join(missing)}"
             )
     return [{k: str(r[k]) for k in ("seed", "typed", "why")} for r in repairs]
+
+
+def _reference_kind(item_id, kind):
+    if kind is not None and kind not in REFERENCE_KINDS:
+        raise VerificationError(f"{item_id}: kind must be one of {REFERENCE_KINDS}; got {kind!r}")
 
 
 def _classify(item_id, origin, effect, effects):

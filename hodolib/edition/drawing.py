@@ -1,0 +1,354 @@
+"""Drawing primitives that recur in the report figures, placed by a rule of their own.
+
+The figures of the reports mark points along trajectories (values of the time angle φ,
+apses, impulse points), show the direction of travel, draw shapes whose proportions the
+text discusses, and carry legends. These primitives do each of those so that the result
+passes the layout test (:mod:`hodolib.edition.figure_layout`): labels are placed by a
+deterministic rule that tries candidate positions around their point and takes the first
+that collides with nothing already drawn, legends go where no data lie beneath them, and
+equal-aspect panels are sized to their data.
+"""
+
+import numpy as np
+
+from hodolib.twobody.validation import finite, positive
+
+__all__ = [
+    "direction_arrows",
+    "equal_aspect_figure",
+    "label_points",
+    "legend_clear_of_data",
+    "tick_points",
+]
+
+# Candidate label offsets around a point, in points (1/72 in), tried in this order.
+_DIRECTIONS = np.array(
+    [[1, 1], [1, -1], [-1, 1], [-1, -1], [1, 0], [-1, 0], [0, 1], [0, -1]], dtype=float
+)
+_RADII = (6.0, 12.0, 20.0)
+
+
+def _occupied(ax, renderer):
+    """Display-space boxes of every text already drawn in the figure, and the data points."""
+    from hodolib.edition.figure_layout import _data_points, _drawn_texts
+
+    boxes = [box for _, box in _drawn_texts(ax.figure, renderer)]
+    return boxes, _data_points(ax)
+
+
+def _free(box, boxes, points, frame):
+    if box.x0 < frame.x0 or box.x1 > frame.x1 or box.y0 < frame.y0 or box.y1 > frame.y1:
+        return False
+    for other in boxes:
+        if min(box.x1, other.x1) > max(box.x0, other.x0) and min(box.y1, other.y1) > max(
+            box.y0, other.y0
+        ):
+            return False
+    if len(points):
+        inside = (
+            (points[:, 0] > box.x0)
+            & (points[:, 0] < box.x1)
+            & (points[:, 1] > box.y0)
+            & (points[:, 1] < box.y1)
+        )
+        if inside.any():
+            return False
+    return True
+
+
+def label_points(ax, x, y, labels, *, avoid_data=True, **text_style):
+    """Label points of a 2-D axes where each label collides with nothing already drawn.
+
+    For each point in turn, offsets in eight directions at three distances are tried, and
+    the first whose text box stays inside the axes and overlaps no drawn text (tick labels,
+    titles, earlier labels, legends) and, with ``avoid_data``, covers no plotted point is
+    kept. When none is free the nearest candidate is kept, and the layout test will say so.
+    Labels are placed in the order given, so the most important go first.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    x, y : array_like
+        Data coordinates of the points.
+    labels : sequence of str
+        One label per point.
+    avoid_data : bool
+        Keep labels off plotted lines and markers too.
+    **text_style
+        Passed to ``ax.annotate`` (fontsize, colour).
+
+    Returns
+    -------
+    list of matplotlib.text.Annotation
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> from hodolib.edition.figure_layout import layout_problems, layout_report
+    >>> fig, ax = plt.subplots()
+    >>> t = np.linspace(0, 2 * np.pi, 9)
+    >>> _ = ax.plot(np.cos(t), np.sin(t), "o-")
+    >>> _ = label_points(ax, np.cos(t[:-1]), np.sin(t[:-1]),
+    ...                  [f"{k}π/4" for k in range(8)])
+    >>> layout_problems(layout_report(fig))
+    []
+    >>> plt.close(fig)
+    """
+    x, y = np.broadcast_arrays(finite("x", x), finite("y", y))
+    if len(labels) != x.size:
+        raise ValueError(f"one label per point: {x.size} points, {len(labels)} labels")
+    fig = ax.figure
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    boxes, points = _occupied(ax, renderer)
+    if not avoid_data:
+        points = np.empty((0, 2))
+    frame = ax.bbox
+    placed = []
+    for xi, yi, label in zip(x.ravel(), y.ravel(), labels, strict=True):
+        chosen = None
+        candidates = [(radius, dx, dy) for radius in _RADII for dx, dy in _DIRECTIONS]
+        for k, (radius, dx, dy) in enumerate(candidates):
+            ha = "left" if dx > 0 else "right" if dx < 0 else "center"
+            va = "bottom" if dy > 0 else "top" if dy < 0 else "center"
+            text = ax.annotate(
+                label,
+                (xi, yi),
+                xytext=(dx * radius, dy * radius),
+                textcoords="offset points",
+                ha=ha,
+                va=va,
+                **text_style,
+            )
+            box = text.get_window_extent(renderer)
+            last = k == len(candidates) - 1
+            if _free(box, boxes, points, frame) or last:
+                chosen = (text, box)
+                break
+            text.remove()
+        if not _free(chosen[1], boxes, points, frame):
+            # nothing is free: fall back to the nearest position, which the layout test flags
+            chosen[0].remove()
+            radius, dx, dy = candidates[0]
+            text = ax.annotate(
+                label,
+                (xi, yi),
+                xytext=(dx * radius, dy * radius),
+                textcoords="offset points",
+                ha="left",
+                va="bottom",
+                **text_style,
+            )
+            chosen = (text, text.get_window_extent(renderer))
+        boxes.append(chosen[1])
+        placed.append(chosen[0])
+    return placed
+
+
+def tick_points(ax, x, y, values, *, fmt="{:g}", marker="o", **style):
+    """Mark points along a curve (values of its parameter) with dots and labels.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    x, y : array_like
+        The points, data coordinates.
+    values : array_like
+        The parameter at each point.
+    fmt : str or callable
+        How a value is written (``"{:g}"`` by default; a callable takes the value).
+    marker : str
+        The dot's marker.
+    **style
+        Colour and size of the dots (``color``, ``markersize``).
+
+    Returns
+    -------
+    list of matplotlib.text.Annotation
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> phi = np.linspace(0, np.pi, 50)
+    >>> _ = ax.plot(phi, np.sin(phi))
+    >>> texts = tick_points(ax, [0, np.pi / 2, np.pi], [0, 1, 0], [0, 0.5, 1],
+    ...                     fmt="{:g}π")
+    >>> [t.get_text() for t in texts]
+    ['0π', '0.5π', '1π']
+    >>> plt.close(fig)
+    """
+    x, y = np.broadcast_arrays(finite("x", x), finite("y", y))
+    values = np.broadcast_to(finite("values", values), x.shape)
+    write = fmt if callable(fmt) else fmt.format
+    ax.plot(x, y, linestyle="none", marker=marker, **style)
+    return label_points(ax, x, y, [write(v) for v in values.ravel()], fontsize=8)
+
+
+def direction_arrows(ax, x, y, *, count=3, size=12.0, **style):
+    """Arrowheads along a curve, at equal arc lengths, pointing the way it is traversed.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    x, y : array_like
+        The curve, in the order of travel.
+    count : int
+        How many arrowheads.
+    size : float
+        Arrowhead size, points.
+    **style
+        Passed to the arrow properties (``color``).
+
+    Returns
+    -------
+    list of matplotlib.text.Annotation
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> t = np.linspace(0, 2 * np.pi, 200)
+    >>> _ = ax.plot(np.cos(t), np.sin(t))
+    >>> len(direction_arrows(ax, np.cos(t), np.sin(t), count=4))
+    4
+    >>> plt.close(fig)
+    """
+    x, y = finite("x", x), finite("y", y)
+    if x.ndim != 1 or x.shape != y.shape or x.size < 2:
+        raise ValueError(f"x and y must be 1-D curves of one length >= 2; got {x.shape}, {y.shape}")
+    if count < 1:
+        raise ValueError(f"count must be at least 1; got {count}")
+    # arc length in display space, so that the arrows are evenly spread as drawn
+    xy = ax.transData.transform(np.column_stack([x, y]))
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+    color = style.pop("color", "C0")
+    arrows = []
+    for target in s[-1] * (np.arange(count) + 0.5) / count:
+        k = int(np.clip(np.searchsorted(s, target), 1, x.size - 1))
+        arrows.append(
+            ax.annotate(
+                "",
+                xy=(x[k], y[k]),
+                xytext=(x[k - 1], y[k - 1]),
+                arrowprops={
+                    "arrowstyle": "-|>",
+                    "mutation_scale": size,
+                    "color": color,
+                    "shrinkA": 0,
+                    "shrinkB": 0,
+                    **style,
+                },
+            )
+        )
+    return arrows
+
+
+def equal_aspect_figure(x, y, *, width=6.4, margin=0.08, max_height=8.0, extra_height=1.2):
+    """A figure and axes with equal scales, sized so that the data fill the panel.
+
+    The figure's height follows the data's aspect (plus room for the title and axis
+    labels), within ``max_height``; the limits are the data's with a margin.
+
+    Parameters
+    ----------
+    x, y : array_like
+        All the data the panel shows.
+    width : float
+        Figure width, inches.
+    margin : float
+        Share of each span added on each side.
+    max_height : float
+        Largest figure height, inches.
+    extra_height : float
+        Inches for the title and the axis labels.
+
+    Returns
+    -------
+    fig, ax
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> t = np.linspace(0, 2 * np.pi, 100)
+    >>> fig, ax = equal_aspect_figure(2 * np.cos(t), np.sin(t))
+    >>> _ = ax.plot(2 * np.cos(t), np.sin(t))
+    >>> from hodolib.edition.figure_layout import layout_report
+    >>> panel = layout_report(fig)["panels"][0]
+    >>> panel["aspect"], panel["width_share"] > 0.8, panel["height_share"] > 0.8
+    (1.0, True, True)
+    >>> plt.close(fig)
+    """
+    import matplotlib.pyplot as plt
+
+    x, y = finite("x", x), finite("y", y)
+    width = float(positive("width", width))
+    (x0, x1), (y0, y1) = (np.nanmin(x), np.nanmax(x)), (np.nanmin(y), np.nanmax(y))
+    span_x, span_y = max(x1 - x0, 1e-300), max(y1 - y0, 1e-300)
+    pad_x, pad_y = margin * span_x, margin * span_y
+    xlim, ylim = (x0 - pad_x, x1 + pad_x), (y0 - pad_y, y1 + pad_y)
+    aspect = (ylim[1] - ylim[0]) / (xlim[1] - xlim[0])
+    # the axes take about 80% of the width; the height follows the data
+    height = min(max_height, 0.8 * width * aspect + extra_height)
+    fig, ax = plt.subplots(figsize=(width, height), layout="constrained")
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_aspect("equal", adjustable="box")
+    return fig, ax
+
+
+def legend_clear_of_data(ax, **legend_style):
+    """A legend in the first corner or side of the axes where no plotted data lie beneath.
+
+    When every place inside covers data, the legend goes outside, to the right of the
+    axes (and the figure's layout engine makes room when it has one).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> from hodolib.edition.figure_layout import layout_report
+    >>> fig, ax = plt.subplots()
+    >>> _ = ax.plot([0, 1], [1, 0], label="falling")  # crosses upper left and lower right
+    >>> leg = legend_clear_of_data(ax)
+    >>> layout_report(fig)["legends_over_data"]
+    []
+    >>> plt.close(fig)
+    """
+    from hodolib.edition.figure_layout import _data_points
+
+    fig = ax.figure
+    for loc in (
+        "upper right",
+        "upper left",
+        "lower left",
+        "lower right",
+        "center right",
+        "center left",
+        "upper center",
+        "lower center",
+    ):
+        leg = ax.legend(loc=loc, **legend_style)
+        fig.canvas.draw()
+        box = leg.get_window_extent(fig.canvas.get_renderer())
+        points = _data_points(ax)
+        under = (
+            (points[:, 0] > box.x0)
+            & (points[:, 0] < box.x1)
+            & (points[:, 1] > box.y0)
+            & (points[:, 1] < box.y1)
+        )
+        if not under.any():
+            return leg
+    return ax.legend(
+        loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, **legend_style
+    )

@@ -26,7 +26,9 @@ parts:
           - file: eades/03b-intercept-rendezvous
           - file: eades/04-second-order
           - file: eades/05-thrusting-particle
-          - file: eades/A-cartesian-linear-solution
+          - file: eades/A1-linearized-equations
+          - file: eades/A2-circular-target-solution
+          - file: eades/A3-dimensionless-accuracy
           - file: eades/B-shell-coordinates
           - file: eades/C-line-of-sight
           - file: eades/D-thrusting

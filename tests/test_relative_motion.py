@@ -31,10 +31,12 @@ from hodolib.relative.motion import (
     exact_relative_motion,
     exact_relative_rhs,
     inertial_to_rotating,
+    kepler_relative_motion,
     rotating_frame,
     rotating_to_inertial,
 )
 from hodolib.twobody import conics
+from hodolib.twobody.integrator import integrate_two_body
 
 TAU = 2.0 * np.pi
 
@@ -204,6 +206,42 @@ def test_exact_motion_starts_at_the_initial_state():
     assert out.shape == (2, 6)
 
 
+def test_kepler_relative_motion_is_the_integrated_exact_motion_about_a_circle():
+    # Kepler propagation of both satellites against their numerical integration: the same
+    # motion, to the integrator's error.
+    states = 1e-3 * np.array([[1.0, 0, 0, 0, 0, 0], [0.3, -0.5, 0.6, 0.2, -0.4, 0.3]])
+    t = np.linspace(0.0, 4 * np.pi, 25)
+    kepler = kepler_relative_motion(states, [1.0, 0, 0], [0, 1.0, 0], t)
+    exact = exact_relative_motion(states, t, 1.0, 1.0, rtol=1e-13, atol=1e-13)
+    assert kepler.shape == exact.shape == (25, 2, 6)
+    assert np.allclose(kepler, exact, rtol=0, atol=1e-12)
+    assert np.allclose(kepler[0], states, rtol=0, atol=1e-15)  # round trip to inertial and back
+    assert kepler_relative_motion(states[0], [1.0, 0, 0], [0, 1.0, 0], t).shape == (25, 6)
+
+
+def test_kepler_relative_motion_about_an_eccentric_target():
+    # Against both satellites integrated in inertial space (DOP853) and transformed with
+    # the frame of the integrated target.
+    rt0, vt0 = conics.elements_to_state(0.64, 0.6, 0.4, 0.3, 1.0, -1.0)
+    states = 1e-2 * np.array([[0.5, -0.6, 0.4, 0.3, 0.2, -0.5], [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]])
+    t = np.linspace(-1.0, 5.0, 13)
+    ri0, vi0 = rotating_to_inertial(states, rt0, vt0)
+    r, v = integrate_two_body(
+        np.vstack([rt0, ri0]), np.vstack([vt0, vi0]), t, rtol=1e-13, atol=1e-13
+    )
+    integrated = inertial_to_rotating(r[:, 1:], v[:, 1:], r[:, :1], v[:, :1])
+    assert np.allclose(kepler_relative_motion(states, rt0, vt0, t), integrated, rtol=0, atol=1e-11)
+
+
+def test_kepler_relative_motion_scales_with_mu():
+    # In units where mu = 4 the same orbit is run twice as fast
+    states = 1e-3 * np.array([[0.3, -0.5, 0.6, 0.2, -0.4, 0.3]])
+    t = np.linspace(0.0, 3.0, 7)
+    unit = kepler_relative_motion(states, [1.0, 0, 0], [0, 1.0, 0], 2 * t)
+    fast = kepler_relative_motion(states * [1, 1, 1, 2, 2, 2], [1.0, 0, 0], [0, 2.0, 0], t, mu=4.0)
+    assert np.allclose(fast * [1, 1, 1, 0.5, 0.5, 0.5], unit, rtol=0, atol=1e-15)
+
+
 def test_frame_round_trip_on_an_eccentric_target():
     rng = np.random.default_rng(5)
     r_t = rng.normal(size=(10, 3))
@@ -320,6 +358,16 @@ def test_intercept_accepts_times_just_off_the_singular_set():
         (lambda: exact_relative_motion(np.zeros((1, 1, 6)), [1.0], 1.0, 1.0), r"\(6,\) or"),
         (lambda: exact_relative_motion(np.zeros(6), [1.0], 1.0, -2.0), r"a must lie in"),
         (lambda: exact_relative_rhs([-1.0, 0, 0, 0, 0, 0], 1.0, 1.0), r"attracting centre"),
+        (lambda: kepler_relative_motion(np.zeros(6), [1, 0], [0, 1], [1.0]), r"r_target0 must"),
+        (lambda: kepler_relative_motion(np.zeros(6), [1, 0, 0], [0, 1, 0], [[1.0]]), r"1-D"),
+        (
+            lambda: kepler_relative_motion(np.zeros((1, 1, 6)), [1, 0, 0], [0, 1, 0], [1.0]),
+            r"\(6,\) or",
+        ),
+        (
+            lambda: kepler_relative_motion(np.zeros(6), [1, 0, 0], [0, 1, 0], [1.0], mu=0.0),
+            r"mu must lie in",
+        ),
         (lambda: inertial_to_rotating([1, 0, 0], [0, 1, 0], [1, 0, 0], [2, 0, 0]), r"rectilin"),
         (lambda: dimensionless_state(np.zeros(6), 1.0, 0.0), r"r_T must lie in"),
     ],

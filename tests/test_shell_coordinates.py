@@ -14,10 +14,7 @@ PHI = np.linspace(0.0, 2 * np.pi, 21)
 
 
 def exact_shell(shell0):
-    cart0 = sc.shell_to_cartesian(shell0)
-    state0 = np.zeros(cart0.shape[:-1] + (6,))
-    state0[..., [0, 1, 3, 4]] = cart0
-    return sc.cartesian_to_shell(rm.exact_relative_motion(state0, PHI, 1.0, 1.0)[..., [0, 1, 3, 4]])
+    return sc.exact_shell_motion(shell0, PHI)
 
 
 @settings(max_examples=50, deadline=None)
@@ -116,6 +113,64 @@ def test_modified_solution_reduces_to_linear_when_H_is_one():
     assert np.abs(mod[..., 3] - lin[..., 3]).max() < 4 * 1e-3**2
 
 
+def test_exact_shell_motion_is_the_integrated_exact_motion_converted():
+    # the conversion done by hand: shell -> rotating frame -> both satellites integrated ->
+    # rotating frame -> shell
+    s0 = np.array([[0.02, 0.3, 0.01, -0.03], [-0.01, -1.0, 0.0, 0.02]])
+    cart0 = np.zeros((2, 6))
+    cart0[:, [0, 1, 3, 4]] = sc.shell_to_cartesian(s0)
+    by_hand = sc.cartesian_to_shell(
+        rm.exact_relative_motion(cart0, PHI, 1.0, 1.0, rtol=1e-13, atol=1e-13)[..., [0, 1, 3, 4]]
+    )
+    assert np.array_equal(sc.exact_shell_motion(s0, PHI), by_hand)
+    assert sc.exact_shell_motion(s0[0], PHI).shape == (len(PHI), 4)
+    # the initial state comes back through the round trip to a few ulps
+    assert np.allclose(sc.exact_shell_motion(s0, [0.0])[0], s0, rtol=0, atol=1e-15)
+
+
+def test_exact_shell_motion_is_invariant_along_the_track():
+    # the exact shell equations do not contain sigma: shifting sigma_0 shifts sigma only
+    s0 = np.array([0.01, 0.0, 0.005, -0.004])
+    shifted = s0 + [0.0, 0.8, 0.0, 0.0]
+    a, b = sc.exact_shell_motion(s0, PHI), sc.exact_shell_motion(shifted, PHI)
+    assert np.allclose(b - a, [0.0, 0.8, 0.0, 0.0], rtol=0, atol=1e-12)
+
+
+def test_exact_shell_motion_tolerance_matters():
+    s0 = np.array([1e-3, 0.0, 0.0, 0.0])
+    tight = sc.exact_shell_motion(s0, PHI)
+    loose = sc.exact_shell_motion(s0, PHI, rtol=1e-8, atol=1e-8)
+    assert 0 < np.abs(tight - loose).max() < 1e-6
+
+
+def test_cw_shell_propagate_is_the_cartesian_solution_in_shell_coordinates():
+    s0 = np.array([[1e-3, 0.2, 5e-4, -1e-3], [0.0, -0.5, 0.0, 2e-3]])
+    cart0 = np.zeros((2, 6))
+    cart0[:, [0, 1, 3, 4]] = sc.shell_to_cartesian(s0)
+    cw = rm.cw_propagate(cart0, PHI[:, None], 1.0)[..., [0, 1, 3, 4]]
+    assert np.allclose(
+        sc.cw_shell_propagate(s0, PHI[:, None]), sc.cartesian_to_shell(cw), rtol=0, atol=1e-15
+    )
+    # at phi = 0 it is the initial state
+    assert np.allclose(sc.cw_shell_propagate(s0, 0.0), s0, rtol=0, atol=1e-15)
+
+
+def test_cw_shell_propagate_degrades_along_the_track_and_shell_solution_does_not():
+    # The Cartesian solution's straight axes leave the circle: its error grows with the
+    # along-track separation, the linear shell solution's does not.
+    unit = np.array([1e-3, 0.0, 0.0, 0.0])
+    errors = {}
+    for sigma0 in (0.0, 1.0):
+        s0 = unit + [0.0, sigma0, 0.0, 0.0]
+        exact = exact_shell(s0)
+        errors[sigma0] = (
+            np.abs(sc.cw_shell_propagate(s0, PHI) - exact).max(),
+            np.abs(sc.shell_linear_propagate(s0, PHI) - exact).max(),
+        )
+    assert errors[1.0][0] > 100 * errors[0.0][0]
+    assert errors[1.0][1] == pytest.approx(errors[0.0][1], rel=1e-6)
+
+
 @pytest.mark.parametrize(
     ("func", "args", "match"),
     [
@@ -127,6 +182,11 @@ def test_modified_solution_reduces_to_linear_when_H_is_one():
         (sc.shell_linear_propagate, ([0.0, 0.0, 0.0, 0.0], np.nan), "phi"),
         (sc.modified_shell_propagate, ([0.0, 0.0, 0.0, -0.5], 1.0), "H"),
         (sc.energy_ratio, ([-1.5, 0.0, 0.0, 0.0],), "lambda"),
+        (sc.exact_shell_motion, ([0.0, 0.0, 0.0], [0.0, 1.0]), "shell0"),
+        (sc.exact_shell_motion, ([-1.5, 0.0, 0.0, 0.0], [0.0, 1.0]), "rho / r_T"),
+        (sc.exact_shell_motion, ([0.0, 0.0, 0.0, 0.0], [[0.0, 1.0]]), "1-D"),
+        (sc.cw_shell_propagate, ([0.0, 0.0, 0.0, 0.0], np.inf), "phi"),
+        (sc.cw_shell_propagate, ([0.0, 0.0, 0.0], 1.0), "shell0"),
     ],
 )
 def test_bad_input(func, args, match):

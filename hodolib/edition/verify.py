@@ -666,6 +666,8 @@ def claim_erratum(
     what,
     demonstration,
     origin=None,
+    bounds=None,
+    headroom_reason=None,
 ):
     """Record that a claim in the report's prose is false, and what holds instead.
 
@@ -686,6 +688,8 @@ def claim_erratum(
         The cases tested and how.
     origin : {"misprint or OCR", "author"}
         See :data:`ORIGINS` (the effect of a false claim is ``"false claim"``).
+    bounds, headroom_reason
+        Numeric thresholds of the corrected claim, as for :func:`claim`.
 
     Examples
     --------
@@ -733,7 +737,14 @@ def claim_erratum(
     )
     _emit(record, html_body=body)
     # The corrected claim is itself a checked claim of the section.
-    claim(item_id, c, statement=corrected, how=demonstration)
+    claim(
+        item_id,
+        c,
+        statement=corrected,
+        how=demonstration,
+        bounds=bounds,
+        headroom_reason=headroom_reason,
+    )
 
 
 # --------------------------------------------------------------------------------------

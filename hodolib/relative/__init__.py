@@ -8,5 +8,7 @@
 - :mod:`hodolib.relative.line_of_sight` -- line-of-sight angles;
 - :mod:`hodolib.relative.intercept` -- ejected objects, intercept and rendezvous;
 - :mod:`hodolib.relative.second_order` -- the second-order correction;
-- :mod:`hodolib.relative.thrusting` -- a particle under constant thrust.
+- :mod:`hodolib.relative.thrusting` -- a particle under constant thrust;
+- :mod:`hodolib.relative.symbolic` -- sympy helpers for the linearised equations: truncated
+  series and closed-form solutions as functions.
 """

@@ -47,6 +47,7 @@ solution.
 
 import numpy as np
 
+from hodolib.twobody.conics import propagate_kepler
 from hodolib.twobody.integrator import integrate_two_body
 from hodolib.twobody.validation import finite, positive, vectors
 
@@ -60,6 +61,7 @@ __all__ = [
     "exact_relative_motion",
     "exact_relative_rhs",
     "inertial_to_rotating",
+    "kepler_relative_motion",
     "rotating_frame",
     "rotating_to_inertial",
 ]
@@ -487,6 +489,64 @@ def exact_relative_motion(state0, t, n, a, *, rtol=1e-12, atol=1e-12):
         atol=atol,
     )
     rel = inertial_to_rotating(r[:, 1:], v[:, 1:], r[:, :1], v[:, :1]) * scale
+    return rel.reshape((t.size,) + state0.shape)
+
+
+def kepler_relative_motion(state0, r_target0, v_target0, t, mu=1.0):
+    """Exact relative motion about a target on any Kepler orbit, by Kepler propagation.
+
+    Target and interceptors move on two-body orbits (no mutual attraction); both are
+    propagated analytically in inertial space
+    (:func:`hodolib.twobody.conics.propagate_kepler`, universal variables, no
+    integration), and the interceptors' states are transformed to the target's rotating
+    frame at each time (:func:`inertial_to_rotating`). The frame turns with the target's
+    instantaneous angular speed ``|h_T| / r_T**2``, so for an eccentric target this is
+    the reference for the linearized equations with time-varying coefficients (eq. A.15b).
+
+    Parameters
+    ----------
+    state0 : array_like
+        Relative states at t = 0 in the target's frame, shape (6,) or (m, 6).
+    r_target0, v_target0 : array_like
+        The target's inertial position and velocity at t = 0, shape (3,).
+    t : array_like
+        1-D array of times since the initial state, either sign.
+    mu : float, optional
+        Gravitational parameter, > 0.
+
+    Returns
+    -------
+    ndarray
+        Shape ``(len(t),) + state0.shape``, as :func:`exact_relative_motion`.
+
+    Examples
+    --------
+    About a circular target this is the integrated exact motion:
+
+    >>> state0 = [1e-3, 0.0, 2e-4, 0.0, -2e-3, 1e-4]
+    >>> t = np.linspace(0.0, 2 * np.pi, 5)
+    >>> kepler = kepler_relative_motion(state0, [1.0, 0, 0], [0, 1.0, 0], t)
+    >>> bool(np.allclose(kepler, exact_relative_motion(state0, t, 1.0, 1.0), atol=1e-12))
+    True
+    """
+    state0 = vectors("state0", state0, dims=(6,))
+    if state0.ndim > 2:
+        raise ValueError(f"state0 must have shape (6,) or (m, 6); got shape {state0.shape}")
+    r_target0 = vectors("r_target0", r_target0, dims=(3,))
+    v_target0 = vectors("v_target0", v_target0, dims=(3,))
+    if r_target0.shape != (3,) or v_target0.shape != (3,):
+        raise ValueError(
+            "r_target0 and v_target0 must have shape (3,); got shapes "
+            f"{r_target0.shape} and {v_target0.shape}"
+        )
+    t = finite("t", t)
+    if t.ndim != 1:
+        raise ValueError(f"t must be a 1-D array of times; got shape {t.shape}")
+    states = np.atleast_2d(state0)
+    r_t, v_t = propagate_kepler(r_target0, v_target0, t, mu=mu)
+    r_i0, v_i0 = rotating_to_inertial(states, r_target0, v_target0)
+    r_i, v_i = propagate_kepler(r_i0, v_i0, t[:, None], mu=mu)
+    rel = inertial_to_rotating(r_i, v_i, r_t[:, None], v_t[:, None])
     return rel.reshape((t.size,) + state0.shape)
 
 

@@ -21,8 +21,10 @@ states: with ``r_T = 1`` the Cartesian state is ``(xi, eta, xi', eta')`` and the
 ``(lambda, sigma, lambda', sigma')`` (eq. B.10), primes meaning ``d / d phi_T`` with
 ``phi_T = phi_T dot t`` (eq. B.12).
 
-The solutions (:func:`shell_linear_propagate`, :func:`modified_shell_propagate`) and the
-exact equations (:func:`shell_exact_rhs`) are written in these dimensionless variables.
+The solutions (:func:`shell_linear_propagate`, :func:`modified_shell_propagate`), the
+exact equations (:func:`shell_exact_rhs`), and the two references they are compared with,
+the exact motion (:func:`exact_shell_motion`) and the Cartesian linear solution
+(:func:`cw_shell_propagate`), are written in these dimensionless variables.
 The exact shell equations (B.13) do not contain ``sigma``: a rotation of the interceptor
 along the target's orbit is a symmetry of the problem, so the linear shell solution is
 not degraded by a large along-track separation, where the Cartesian one is.
@@ -30,11 +32,14 @@ not degraded by a large along-track separation, where the Cartesian one is.
 
 import numpy as np
 
+from hodolib.relative.motion import cw_propagate, exact_relative_motion
 from hodolib.twobody.validation import finite, positive, vectors
 
 __all__ = [
     "cartesian_to_shell",
+    "cw_shell_propagate",
     "energy_ratio",
+    "exact_shell_motion",
     "modified_shell_propagate",
     "momentum_ratio",
     "shell_exact_rhs",
@@ -323,3 +328,98 @@ def modified_shell_propagate(shell0, phi):
     sig = sig0 + (H * (A2 + 2.0) / (3.0 * A2) - 1.0) * phi + 2.0 * H * (lamp - lamp0) / A2
     sigp = H / (1.0 + lam) ** 2 - 1.0
     return np.stack(np.broadcast_arrays(lam, sig, lamp, sigp), axis=-1)
+
+
+#: Columns of a relative state ``(x, y, z, x dot, y dot, z dot)`` that make the planar state.
+_PLANAR = [0, 1, 3, 4]
+
+
+def _spatial(planar):
+    """The relative state with z = z dot = 0 of a planar Cartesian state (..., 4)."""
+    state = np.zeros(planar.shape[:-1] + (6,))
+    state[..., _PLANAR] = planar
+    return state
+
+
+def exact_shell_motion(shell0, phi, *, rtol=1e-13, atol=1e-13):
+    """The exact relative motion from dimensionless shell states, in shell coordinates.
+
+    The shell states are converted to the rotating frame (:func:`shell_to_cartesian`),
+    both satellites are integrated in inertial space
+    (:func:`hodolib.relative.motion.exact_relative_motion`, DOP853) and the relative
+    states converted back (:func:`cartesian_to_shell`). Units: ``r_T = phi_T dot = 1``, so
+    the times are the angles ``phi_T`` swept by the target.
+
+    Parameters
+    ----------
+    shell0 : array_like
+        Initial ``(lambda, sigma, lambda', sigma')``, shape (4,) or (m, 4).
+    phi : array_like
+        1-D array of angles ``phi_T`` since the initial state, any order and sign.
+    rtol, atol : float, optional
+        Tolerances of the integration, in units of ``r_T`` and ``r_T phi_T dot``. At the
+        default ``1e-13`` the relative states are good to a few ``1e-14`` of ``r_T`` over
+        two revolutions (at ``1e-12``, to a few ``1e-13``).
+
+    Returns
+    -------
+    ndarray
+        Shape ``(len(phi),) + shell0.shape``.
+
+    Examples
+    --------
+    An interceptor on the target's circle, any distance ahead, stays where it is:
+
+    >>> np.round(exact_shell_motion([0.0, 1.0, 0.0, 0.0], [0.0, np.pi]), 12) + 0.0
+    array([[0., 1., 0., 0.],
+           [0., 1., 0., 0.]])
+    >>> exact_shell_motion([0.0, 1.0, 0.0, 0.0], [[0.0, 1.0]])
+    Traceback (most recent call last):
+    ...
+    ValueError: t must be a 1-D array of times; got shape (1, 2)
+    """
+    shell0 = vectors("shell0", shell0, dims=(4,))
+    exact = exact_relative_motion(
+        _spatial(shell_to_cartesian(shell0)), phi, 1.0, 1.0, rtol=rtol, atol=atol
+    )
+    return cartesian_to_shell(exact[..., _PLANAR])
+
+
+def cw_shell_propagate(shell0, phi):
+    """The Cartesian linear solution from dimensionless shell states, in shell coordinates.
+
+    The state is converted to the rotating frame, propagated by the Clohessy-Wiltshire
+    solution (eqs. A.29b, A.30b: :func:`hodolib.relative.motion.cw_propagate`, ``r_T =
+    phi_T dot = 1``) and converted back: the solution of Appendix A seen in the
+    coordinates of Appendix B. Its straight axes leave the target's circle, so it degrades
+    with the along-track separation, where :func:`shell_linear_propagate` does not.
+
+    Parameters
+    ----------
+    shell0 : array_like
+        Initial ``(lambda, sigma, lambda', sigma')``, shape (..., 4).
+    phi : array_like
+        Angle ``phi_T``, radians, broadcast against the batch of ``shell0``.
+
+    Returns
+    -------
+    ndarray
+        ``(lambda, sigma, lambda', sigma')``, shape ``broadcast(...) + (4,)``.
+
+    Examples
+    --------
+    Near the target the two linear solutions agree; a quarter revolution ahead they do not:
+
+    >>> near = [1e-3, 0.0, 0.0, 0.0]
+    >>> bool(np.allclose(cw_shell_propagate(near, 1.0), shell_linear_propagate(near, 1.0),
+    ...                  atol=1e-5))
+    True
+    >>> far = [1e-3, np.pi / 2, 0.0, 0.0]
+    >>> bool(np.allclose(cw_shell_propagate(far, 1.0), shell_linear_propagate(far, 1.0),
+    ...                  atol=1e-3))
+    False
+    """
+    shell0 = vectors("shell0", shell0, dims=(4,))
+    phi = finite("phi", phi)
+    cw = cw_propagate(_spatial(shell_to_cartesian(shell0)), phi, 1.0)
+    return cartesian_to_shell(cw[..., _PLANAR])

@@ -3,13 +3,13 @@
     python scripts/mutate.py [--per-chapter N | --all] [--seed S] [--items ID ...] [CHAPTER ...]
 
 For each sampled item, the chapter that transcribes it is executed once with that item's
-printed form perturbed (``hodolib.edition.verify.mutant``: the right side scaled by 8/7),
-as if the report had printed it so. The item's own derivation or check must then fail, and
-the failure must name that item: a mutant that survives, or that is caught only by some
-later item, shows a layer that does not test what its name says. The items are drawn anew
-on each run (the seed is printed, so that a run can be repeated); the share of mutants
-killed and every survivor are printed and written to ``book/_build/mutation.json``. The
-exit status is 1 if any mutant survived.
+printed form perturbed (``hodolib.edition.verify.mutant``: one side scaled by 8/7, the
+right or, for ``ID@lhs``, the left), as if the report had printed it so. The item's own
+derivation or check must then fail, and the failure must name that item: a mutant that
+survives, or that is caught only by some later item, shows a layer that does not test what
+its name says. The items and sides are drawn anew on each run (the seed is printed, so that
+a run can be repeated); the share of mutants killed and every survivor are printed and
+written to ``book/_build/mutation.json``. The exit status is 1 if any mutant survived.
 """
 
 import argparse
@@ -43,7 +43,7 @@ def attempt(chapter, item, timeout):
     if error is None:
         return chapter, item, "survived", f"the chapter ran clean in {seconds:.0f} s"
     failing = re.findall(r"VerificationError: ([a-z]+:[a-z]+:[^:\s]+):", error)
-    if failing and failing[-1] == item:
+    if failing and failing[-1] == item.partition("@")[0]:
         return chapter, item, "killed", "its own layer failed"
     if failing:
         return chapter, item, "caught downstream", f"first failure on {failing[-1]}"
@@ -67,9 +67,15 @@ def main(argv=None):
     for chapter in chapters:
         items = transcribed_items(chapter)
         if args.items:
-            items = [i for i in items if i in args.items]
-        elif not args.all:
-            items = rng.sample(items, min(args.per_chapter, len(items)))
+            # an id, or id@lhs for the left side of an equation
+            items = [t for t in args.items if t.partition("@")[0] in items]
+        elif args.all:
+            items = [f"{i}{side}" for i in items for side in ("", "@lhs")]
+        else:
+            items = [
+                f"{i}{rng.choice(('', '@lhs'))}"
+                for i in rng.sample(items, min(args.per_chapter, len(items)))
+            ]
         work += [(chapter, item) for item in items]
     print(f"seed {seed}: {len(work)} mutants in {len(chapters)} chapters", flush=True)
     results = []

@@ -144,3 +144,36 @@ def test_claim_bounds_record_measured_value_and_headroom():
         V.claim("culp:sec:I.c", statement="s", how="h", bounds={"depth": (0.5, ">=", 1.0)})
     with pytest.raises(V.VerificationError, match="headroom 3"):
         V.claim("culp:sec:I.c", statement="s", how="h", bounds={"depth": (3.0, ">=", 1.0)})
+
+
+def test_derive_refuses_a_copy_and_a_comparison_that_cannot_fail():
+    printed = sp.Eq(y, 2 * x)
+    with pytest.raises(V.VerificationError, match="the printed one itself"):
+        V.derive("culp:eq:7", printed, printed, how="copied")
+    V.derive("culp:eq:7", printed, printed, how="a restatement", restatement=True)
+    # a substitution that turns every form into 0 = 0 proves nothing
+    with pytest.raises(V.VerificationError, match="cannot fail"):
+        V.derive("culp:eq:7", sp.Eq(y, x + x), printed, how="trivial", subs={y: 2 * x, x: 0})
+    # a genuine derivation that sympy lands on the printed tree is allowed, and flagged
+    V.derive("culp:eq:7", sp.solve(sp.Eq(y / 2, x), y)[0], 2 * x, how="solve")
+    assert last()["identical_tree"] is True
+
+
+def test_equations_compare_as_equations():
+    V.derive("culp:eq:7", sp.Eq(2 * y, 4 * x), sp.Eq(y, 2 * x), how="doubled")
+    with pytest.raises(V.VerificationError, match="could not prove"):
+        V.derive("culp:eq:7", sp.Eq(y, 2 * x), sp.Eq(y, 2 * x + 1), how="differs")
+    with pytest.raises(V.VerificationError, match="derive_inequality"):
+        V.derive("culp:eq:3", sp.Le(x, y), sp.Le(x, y + 0), how="an inequality")
+
+
+def test_inequalities_are_proven_as_inequalities():
+    V.derive_inequality("culp:eq:3", sp.Ge(x**2 + y**2, 2 * x * y), gap=(x - y) ** 2, how="square")
+    with pytest.raises(V.VerificationError, match="do not show the gap"):
+        V.derive_inequality("culp:eq:3", sp.Ge(x, y), gap=x - y, how="not shown")
+
+
+def test_a_mutant_changes_the_printed_form_on_either_side():
+    printed = sp.Eq(y, 2 * x)
+    assert V.mutant(printed) == sp.Eq(y, sp.Rational(16, 7) * x)
+    assert V.mutant(printed, side="lhs") == sp.Eq(sp.Rational(8, 7) * y, 2 * x)

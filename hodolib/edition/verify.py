@@ -131,64 +131,93 @@ def transcribe(item_id, expr, *, definition=False, note=None, repair=None):
             f"; OCR repaired: the seed shows {r['seed']!r}, typed {r['typed']!r} ({r['why']})"
         )
     _emit(record, html_body=_math_html(latex, caption))
-    if os.environ.get(MUTATE_ENV) == item_id:
-        return mutant(expr)
+    target, _, side = os.environ.get(MUTATE_ENV, "").partition("@")
+    if target == item_id:
+        return mutant(expr, side=side or "rhs")
     return expr
 
 
-#: The environment variable naming the one item whose transcription is perturbed: the
-#: mutation test of the ledger (``scripts/mutate.py``) sets it for one execution of a
-#: chapter, and that item's own derivation or check must then fail.
+#: The environment variable naming the one item whose transcription is perturbed, as
+#: ``id`` or ``id@lhs`` (the side of an equation; the right by default): the mutation test
+#: of the ledger (``scripts/mutate.py``) sets it for one execution of a chapter, and that
+#: item's own derivation or check must then fail.
 MUTATE_ENV = "HODOLIB_MUTATE"
 
 
-def mutant(expr):
+def mutant(expr, side="rhs"):
     """A perturbed copy of a printed form: what a misprint would have made of it.
 
-    The right side of an equation (or the expression) is scaled by 8/7; a side that is zero
-    gets a term instead. In a list the first part is perturbed.
+    One side of an equation (or the expression) is scaled by 8/7, as a misprinted
+    coefficient would; a side that is zero, or whose other side is, gets a term instead, so
+    that the perturbed equation is never the same equation rescaled. In a list the first
+    part is perturbed.
 
     Examples
     --------
     >>> x, y = sp.symbols("x y")
     >>> mutant(sp.Eq(y, 2 * x))
     Eq(y, 16*x/7)
-    >>> mutant([sp.Eq(y, 0), x])
-    [Eq(y, 1/7), x]
+    >>> mutant(sp.Eq(y, 2 * x), side="lhs")
+    Eq(8*y/7, 2*x)
+    >>> mutant([sp.Eq(0, x - y), x])
+    [Eq(0, x - y + 1/7), x]
     """
     if isinstance(expr, (list, tuple)):
-        return type(expr)([mutant(expr[0]), *expr[1:]])
+        return type(expr)([mutant(expr[0], side=side), *expr[1:]])
     if isinstance(expr, sp.Eq):
-        return sp.Eq(expr.lhs, _scaled(expr.rhs))
-    return _scaled(expr)
+        if side == "lhs":
+            return sp.Eq(_perturbed(expr.lhs, expr.rhs), expr.rhs)
+        return sp.Eq(expr.lhs, _perturbed(expr.rhs, expr.lhs))
+    return _perturbed(sp.sympify(expr), None)
 
 
-def _scaled(e):
-    return e * sp.Rational(8, 7) if e != 0 else e + sp.Rational(1, 7)
+def _perturbed(e, other):
+    if e != 0 and other != 0:
+        return e * sp.Rational(8, 7)
+    return e + sp.Rational(1, 7)
+
+
+def _sides(expr):
+    return ("rhs", "lhs") if isinstance(expr, sp.Eq) else ("rhs",)
 
 
 # --------------------------------------------------------------------------------------
 # layer 2: derivation
 
 
-def derive(item_id, derived, printed, *, how, subs=None):
-    """Prove that a result derived in sympy equals the printed one.
+def derive(item_id, derived, printed, *, how, subs=None, restatement=False):
+    """Prove that a result derived in sympy equals the printed one, and that the proof
+    could have failed.
+
+    Equations are compared as equations: ``a = b`` and ``c = d`` are the same when
+    ``a - b`` and ``c - d`` are proven equal, or one a constant multiple of the other. Two
+    guards keep the comparison honest. A derived form that is the transcribed object itself
+    is refused (a copy is not a derivation), unless the item is the report's restatement of
+    an earlier result; one that sympy's canonical form makes the same tree as the printed is
+    allowed and recorded as such. And once equality is proven, the printed form is
+    perturbed (a coefficient scaled by 8/7, on each side of an equation in turn) and the
+    comparison must then fail: one that a misprint would pass proves nothing.
 
     Parameters
     ----------
     item_id : str
         Catalogue id.
     derived, printed : sympy expression, sympy.Eq, or equal-length lists of them
-        For equations the two sides are compared separately.
+        The derived result and the transcription. An inequality is not compared here: see
+        :func:`derive_inequality`.
     how : str
         One-line account of the derivation.
     subs : dict, optional
         Substitutions applied to both before the comparison (relations derived earlier).
+    restatement : bool
+        The printed form restates an earlier result, from which ``derived`` comes; it may
+        then be structurally the same.
 
     Raises
     ------
     VerificationError
-        If sympy cannot prove the two equal.
+        If sympy cannot prove the two equal, if the derived form is the printed object
+        itself, or if a perturbed printed form passes too.
 
     Examples
     --------
@@ -196,26 +225,124 @@ def derive(item_id, derived, printed, *, how, subs=None):
     >>> v, mu, r, ell = sp.symbols("v mu r ell", positive=True)
     >>> derive("culp:eq:5", r / (1 - v**2*r/(2*mu)), 2*mu*r/(2*mu - v**2*r),
     ...        how="solve (4) for ell")
+    >>> derive("culp:eq:5", sp.Eq(2 * ell, 4*mu*r/(2*mu - v**2*r)),
+    ...        sp.Eq(ell, 2*mu*r/(2*mu - v**2*r)), how="the same equation, doubled")
     >>> derive("culp:eq:5", r, 2*r, how="wrong")
     Traceback (most recent call last):
     ...
     hodolib.edition.verify.VerificationError: culp:eq:5: could not prove derived == printed; ...
+    >>> printed = 2 * r
+    >>> derive("culp:eq:5", printed, printed, how="copied")
+    Traceback (most recent call last):
+    ...
+    hodolib.edition.verify.VerificationError: culp:eq:5: part 0: the derived form is the printed ...
+    >>> derive("culp:eq:5", sp.Eq(ell, 2*mu), sp.Eq(ell, mu + mu), how="after subs",
+    ...        subs={ell: 2*mu, mu: 0})
+    Traceback (most recent call last):
+    ...
+    hodolib.edition.verify.VerificationError: culp:eq:5: part 0: the comparison cannot fail: ...
     """
     catalogue_item(item_id)
+    la, lp = _as_list(derived), _as_list(printed)
+    identical = []
+    for k, (d, p) in enumerate(zip(la, lp, strict=False)):
+        if d is p and not restatement:
+            raise VerificationError(
+                f"{item_id}: part {k}: the derived form is the printed one itself; a derivation "
+                "gets there by sympy operations from earlier results (a restatement of an "
+                "earlier result says restatement=True)"
+            )
+        # sympy's canonical forms often make a genuine derivation land on the printed tree,
+        # so an identical tree is allowed and recorded, for review
+        identical.append(sp.srepr(sp.sympify(d)) == sp.srepr(sp.sympify(p)))
     pairs = _pairs(item_id, derived, printed, subs)
-    for k, (d, p) in enumerate(pairs):
-        if not _proven_equal(d, p):
+    for k, (d, p, equation) in enumerate(pairs):
+        if not _proven_same(d, p, equation):
             raise VerificationError(
                 f"{item_id}: could not prove derived == printed; part {k}: "
                 f"derived - printed = {sp.simplify(d - p)}"
             )
+    for k, printed_part in enumerate(lp):
+        for side in _sides(printed_part):
+            mutated = list(lp)
+            mutated[k] = mutant(printed_part, side=side)
+            d, m, equation = _pairs(item_id, derived, mutated, subs)[k]
+            if _cannot_tell_apart(d, m, equation):
+                raise VerificationError(
+                    f"{item_id}: part {k}: the comparison cannot fail: the printed form with "
+                    f"its {side} perturbed passes too (check subs: a substitution that makes "
+                    "both forms trivial proves nothing)"
+                )
     record = {
         "id": item_id,
         "layer": "derived",
         "how": how,
-        "derived_latex": _latex_block([d for d, _ in pairs]),
+        "restatement": bool(restatement),
+        "identical_tree": all(identical),
+        "derived_latex": _latex_block([sp.sympify(d) for d in la]),
     }
     _emit(record, html_body=_badge("derived", item_id, f"proved equal to the printed form: {how}"))
+
+
+def derive_inequality(item_id, printed, *, gap, how):
+    """Prove an inequality: the larger side minus the smaller is a given nonnegative form.
+
+    Parameters
+    ----------
+    item_id : str
+        Catalogue id.
+    printed : sympy relational (``<=``, ``<``, ``>=``, ``>``)
+        The inequality as transcribed.
+    gap : sympy expression
+        A form of (larger side - smaller side) that sympy's assumptions show nonnegative
+        (positive for a strict inequality): a sum of squares, a product of positive
+        symbols. Its equality with the printed gap is proven.
+    how : str
+        One-line account.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> a, b = sp.symbols("a b", positive=True)
+    >>> derive_inequality("culp:eq:3", sp.Le(2*sp.sqrt(a*b), a + b),
+    ...                   gap=(sp.sqrt(a) - sp.sqrt(b))**2, how="AM-GM")
+    >>> derive_inequality("culp:eq:3", sp.Le(a + b, 2*sp.sqrt(a*b)),
+    ...                   gap=(sp.sqrt(a) - sp.sqrt(b))**2, how="reversed")
+    Traceback (most recent call last):
+    ...
+    hodolib.edition.verify.VerificationError: culp:eq:3: the gap is not the printed ...
+    """
+    catalogue_item(item_id)
+    if not isinstance(printed, sp.core.relational.Relational) or isinstance(printed, sp.Eq):
+        raise VerificationError(f"{item_id}: derive_inequality needs an inequality")
+    larger, smaller = (
+        (printed.rhs, printed.lhs)
+        if printed.rel_op in ("<=", "<")
+        else (
+            printed.lhs,
+            printed.rhs,
+        )
+    )
+    strict = printed.rel_op in ("<", ">")
+    if not _proven_equal(larger - smaller, gap):
+        raise VerificationError(
+            f"{item_id}: the gap is not the printed larger side minus the smaller; difference "
+            f"{sp.simplify(larger - smaller - gap)}"
+        )
+    sign = gap.is_positive if strict else gap.is_nonnegative
+    if sign is not True:
+        which = "positive" if strict else "nonnegative"
+        raise VerificationError(
+            f"{item_id}: sympy's assumptions do not show the gap {which}: {gap}"
+        )
+    record = {
+        "id": item_id,
+        "layer": "derived",
+        "how": how,
+        "derived_latex": _latex(gap),
+        "inequality": True,
+    }
+    _emit(record, html_body=_badge("derived", item_id, f"the inequality is proven: {how}"))
 
 
 def erratum(
@@ -264,14 +391,14 @@ def erratum(
     """
     catalogue_item(item_id)
     _classify(item_id, origin, effect, EFFECTS[:2])
-    for k, (d, c) in enumerate(_pairs(item_id, derived, corrected, subs)):
-        if not _proven_equal(d, c):
+    for k, (d, c, equation) in enumerate(_pairs(item_id, derived, corrected, subs)):
+        if not _proven_same(d, c, equation):
             raise VerificationError(
                 f"{item_id}: the corrected form is not what the derivation gives; part {k}: "
                 f"derived - corrected = {sp.simplify(d - c)}"
             )
     differing = [
-        (d, p) for d, p in _pairs(item_id, derived, printed, subs) if not _proven_equal(d, p)
+        (d, p) for d, p, eq in _pairs(item_id, derived, printed, subs) if not _proven_same(d, p, eq)
     ]
     if not differing:
         raise VerificationError(
@@ -1019,13 +1146,57 @@ def _pairs(item_id, a, b, subs):
     for x, y in zip(la, lb, strict=True):
         if isinstance(x, sp.Eq) != isinstance(y, sp.Eq):
             raise VerificationError(f"{item_id}: compare an equation with an equation")
+        if isinstance(x, sp.core.relational.Relational) and not isinstance(x, sp.Eq):
+            raise VerificationError(f"{item_id}: an inequality: prove it with derive_inequality")
         if isinstance(x, sp.Eq):
-            out += [(x.lhs, y.lhs), (x.rhs, y.rhs)]
+            # an equation as an equation: its residual
+            out.append((x.lhs - x.rhs, y.lhs - y.rhs, True))
         else:
-            out.append((x, y))
+            out.append((x, y, False))
     if subs:
-        out = [(sp.sympify(x).subs(subs), sp.sympify(y).subs(subs)) for x, y in out]
-    return [(sp.sympify(x), sp.sympify(y)) for x, y in out]
+        out = [(sp.sympify(x).subs(subs), sp.sympify(y).subs(subs), e) for x, y, e in out]
+    return [(sp.sympify(x), sp.sympify(y), e) for x, y, e in out]
+
+
+def _proven_same(a, b, equation=False):
+    """a == b proven, or, for the residuals of two equations, a a constant multiple of b."""
+    if _proven_equal(a, b):
+        return True
+    if not equation or b == 0 or a == 0:
+        return False
+    ratio = sp.simplify(a / b)
+    return bool(ratio.is_number and ratio != 0 and ratio.is_finite)
+
+
+def _cannot_tell_apart(a, b, equation=False, tries=12):
+    """True when a and b agree (or, as equations' residuals, are proportional) at every
+    sampled point, or sympy proves them the same: a comparison of them could not fail."""
+    symbols = sorted(a.free_symbols | b.free_symbols, key=str)
+    try:
+        f = sp.lambdify(symbols, [a, b], modules="numpy", dummify=True)
+    except Exception:  # e.g. an unevaluated Derivative, which numpy cannot print
+        return _proven_same(a, b, equation)
+    rng = random.Random(7)
+    ratios = []
+    for _ in range(tries):
+        point = [complex(rng.uniform(0.1, 0.9)) for _ in symbols]
+        with np.errstate(all="ignore"):
+            try:
+                va, vb = (complex(v) for v in f(*point))
+            except (TypeError, ValueError, ZeroDivisionError):
+                continue
+        if not (np.isfinite(va) and np.isfinite(vb)):
+            continue
+        scale = abs(va) + abs(vb) + 1e-300
+        if abs(va - vb) > 1e-9 * scale:
+            if not equation or abs(vb) < 1e-12 * scale:
+                return False
+            ratios.append(va / vb)
+            if len(ratios) > 1 and abs(ratios[-1] - ratios[0]) > 1e-9 * abs(ratios[0]):
+                return False
+    if len(ratios) == 1:
+        return False  # one point differs and no second point to show proportionality
+    return _proven_same(a, b, equation)
 
 
 def _proven_equal(a, b):

@@ -33,6 +33,7 @@ parts:
           - file: eades/C-line-of-sight
           - file: eades/D-thrusting
           - file: eades/E-second-order
+          - file: eades/E5-second-order-solution
   - caption: Verification
     chapters:
       - file: verification

@@ -3,6 +3,7 @@ import pytest
 
 from hodolib.relative import ellipse as re
 from hodolib.relative import motion as rm
+from hodolib.twobody import conics
 
 rng = np.random.default_rng(72)
 STATES = rng.normal(scale=1e-3, size=(7, 6))
@@ -56,6 +57,27 @@ def test_no_drift_and_centred_states():
     np.testing.assert_allclose(re.ellipse_phase(centred), np.arctan2(-xip0, xi0), atol=1e-15)
 
 
+def test_equal_period_rate_gives_the_target_semi_major_axis():
+    # The vis-viva closed form against the semi-major axis of the inertial state, which it
+    # does not use; and its first-order part is the linear no-drift condition (II.7).
+    for scale in (1e-3, 1e-1):
+        states = rng.normal(scale=scale, size=(9, 6))
+        states[:, 4] = re.equal_period_along_track_rate(states)
+        r, v = rm.rotating_to_inertial(states, [1.0, 0, 0], [0, 1.0, 0])
+        np.testing.assert_allclose(conics.semi_major_axis(r, v), 1.0, rtol=0, atol=1e-14)
+    deltas = np.array([1e-3, 5e-4])
+    units = rng.normal(size=(4, 6))
+    gaps = [
+        np.abs(
+            re.equal_period_along_track_rate(d * units)
+            - re.no_drift_along_track_rate(d * units[:, 0])
+        ).max()
+        for d in deltas
+    ]
+    assert np.log2(gaps[0] / gaps[1]) == pytest.approx(2, abs=0.05)
+    assert re.equal_period_along_track_rate(np.zeros((2, 3, 6))).shape == (2, 3)
+
+
 def test_loop_ratio_decides_whether_the_along_track_rate_reverses():
     states = np.array(
         [[1, 0, 0, 0, 0, 0], [0, 0, 0, 0, 1, 0], [1, 0, 0, 0, -1, 0], [1, 0, 0, 0, -2, 0.0]]
@@ -77,6 +99,8 @@ def test_loop_ratio_decides_whether_the_along_track_rate_reverses():
         (lambda: re.relative_ellipse_position(np.zeros((3, 6)), np.zeros(4)), "broadcast"),
         (lambda: re.centred_ellipse_state([1.0, 2.0], [1.0, 2.0, 3.0]), "broadcast"),
         (lambda: re.no_drift_along_track_rate(np.nan), "xi_0"),
+        (lambda: re.equal_period_along_track_rate([1.5, 0, 0, 0, 0, 0]), "no orbit"),
+        (lambda: re.equal_period_along_track_rate([0, 0, 0, 0, 0]), "state0"),
     ],
 )
 def test_bad_input_raises(call, message):

@@ -146,7 +146,17 @@ def trigonometric_basis(phi):
     """The functions of ``phi`` the second-order relative motion is made of.
 
     ``1, phi, phi**2, sin phi, cos phi, phi sin phi, phi cos phi, sin 2 phi, cos 2 phi``
-    (Eades's eqs. E.31, IV.1).
+    (Eades's eqs. E.31, IV.1), written as :func:`harmonic_form` writes them.
+
+    Parameters
+    ----------
+    phi : sympy.Symbol
+        The angle.
+
+    Returns
+    -------
+    list of sympy expressions
+        The nine functions, in that order.
 
     Examples
     --------

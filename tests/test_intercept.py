@@ -1,8 +1,6 @@
 """Ejected objects, intercept schedules and the small-arc approximation against the exact
 two-body motion of both satellites."""
 
-import json
-
 import numpy as np
 import pytest
 from scipy.optimize import brentq
@@ -100,44 +98,3 @@ def test_bad_input_raises():
         ic.ejected_object_state([1.0, 0.0, 0.0], np.nan)
     with pytest.raises(ValueError, match="n must lie in"):
         ic.small_arc_intercept_velocity([1.0, 0, 0], 0.1, -1.0)
-
-
-@pytest.mark.parametrize(
-    "function",
-    [
-        ic.example_radial_impulse,
-        ic.example_along_track_impulse,
-        ic.example_in_plane_impulse,
-        ic.example_numerical_check,
-        ic.example_radial_out_of_plane_impulse,
-        ic.example_along_track_out_of_plane_impulse,
-        ic.example_stop_and_release,
-    ],
-)
-def test_examples_are_json_and_consistent(function):
-    result = function()
-    json.dumps(result)
-    assert result["id"].startswith("eades:example:III.4-ex-")
-    for key, value in result["difference"].items():
-        assert value == pytest.approx(result["computed"][key] - result["printed"][key])
-
-
-def test_table_reconstruction_reproduces_the_printed_positions():
-    table = ic.table_iii_1()
-    assert 6800 < table["r_T"] < 6900
-    pairs = zip(table["rows"], ic.TABLE_III_1_PRINTED, strict=True)
-    for k, (row, printed) in enumerate(pairs, start=1):
-        if k in (2, 6, 11):  # printed t* inconsistent with the printed positions
-            continue
-        # The printed t* is rounded to 1/4 or 1/3 s: positions known to (1/6 s) / t*.
-        miss = np.hypot(row["x_0"] - printed[1], row["y_0"] - printed[2])
-        assert miss / np.hypot(printed[1], printed[2]) < (1 / 6) / printed[7]
-        # The small-arc approximation is the linear intercept velocity's leading part.
-        assert row["error_x_percent"] < 3.0
-
-
-@pytest.mark.parametrize("case", range(1, 16))
-def test_table_examples_are_json(case):
-    result = getattr(ic, f"example_table_case_{case:02d}")()
-    json.dumps(result)
-    assert result["id"] == f"eades:example:table-III.1-case-{case:02d}"

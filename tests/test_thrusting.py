@@ -2,8 +2,6 @@
 exponential of the thrusting equations (D.1), the intercept thrust against propagation,
 and the linear solution against the exact thrusting motion (second order)."""
 
-import json
-
 import numpy as np
 import pytest
 from scipy.linalg import expm
@@ -158,16 +156,22 @@ def test_exact_thrust_direction_follows_the_rotating_axes():
     assert np.abs(exact - linear)[:, :3].max() < 1e-3 * np.abs(linear[:, :3]).max()
 
 
-def test_examples_are_json_and_close_to_the_printed_values():
-    for f in (
-        th.example_tau_xi,
-        th.example_tau_eta,
-        th.example_tau_xi_eta,
-        th.example_tau_xi_zeta,
-        th.example_tau_eta_zeta,
-        th.example_tau_all,
-    ):
-        out = json.loads(json.dumps(f()))
-        assert set(out) == {"id", "computed", "printed", "difference"}
-        assert set(out["printed"]) <= set(out["computed"])
-    assert abs(th.example_tau_xi_eta()["difference"]["eta_drift"] + 3.0) < 1e-9
+def test_scaled_exact_motion_tends_to_the_linear_solution():
+    # In the units of the unit case the exact motion differs from the linear one by
+    # O(scale): halving the scale halves the difference (first order within 5%).
+    state0 = np.array([[0.0, 0.0, 0.0, 1.0, 0.5, 0.2], [0.3, -0.2, 0.1, 0.0, 0.0, 0.0]])
+    tau = np.array([0.0, 0.0, 0.0])
+    phi = np.linspace(0.0, 2 * np.pi, 9)
+    for thrust in (tau, np.array([0.2, -0.1, 0.3])):
+        linear = th.thrusting_propagate(state0, thrust, phi[:, None], 1.0)
+        diffs = [
+            np.abs(th.scaled_exact_motion(state0, thrust, phi, s) - linear).max()
+            for s in (1e-4, 5e-5)
+        ]
+        assert diffs[0] / diffs[1] == pytest.approx(2.0, rel=0.05)
+    coasting = th.scaled_exact_motion(state0, tau, phi, 1e-3)
+    np.testing.assert_allclose(
+        coasting, rm.exact_relative_motion(1e-3 * state0, phi, 1.0, 1.0) / 1e-3, atol=1e-12
+    )
+    with pytest.raises(ValueError, match="scale must lie in"):
+        th.scaled_exact_motion(state0, tau, phi, -1.0)

@@ -746,6 +746,10 @@ def claim(item_id, holds=(), *, statement, how, kind=None, bounds=None, headroom
     >>> [round(b["headroom"], 1) for b in RECORDS[-1]["bounds"]]
     [33.3, 500.0]
     >>> claim("culp:sec:I.c", statement="a claim", how="an example",
+    ...       bounds={"exact": (0.0, 1e-12), "residual": (1e-14, 1e-12)})
+    >>> RECORDS[-1]["headroom"]
+    100.0
+    >>> claim("culp:sec:I.c", statement="a claim", how="an example",
     ...       bounds={"residual": (1e-4, 1.5e-4)})
     Traceback (most recent call last):
     ...
@@ -774,7 +778,9 @@ def claim(item_id, holds=(), *, statement, how, kind=None, bounds=None, headroom
         "against": how,
         "n": n,
         "bounds": measured,
-        "headroom": min((b["headroom"] for b in measured), default=None),
+        "headroom": min(
+            (b["headroom"] for b in measured if b["headroom"] is not None), default=None
+        ),
         "headroom_reason": headroom_reason,
     }
     detail = "".join(

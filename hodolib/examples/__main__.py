@@ -1,7 +1,7 @@
-"""``python -m hodolib.examples``: run a report's worked example, print JSON."""
+"""``python -m hodolib.examples``: recompute the reports' worked examples, print JSON."""
 
 import sys
 
-from hodolib.examples import main
+from hodolib.examples.cli import main
 
 sys.exit(main())

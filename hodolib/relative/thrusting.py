@@ -33,6 +33,7 @@ import numpy as np
 from hodolib.relative.motion import (
     SINGULAR_TRANSFER_RCOND,
     cw_state_transition,
+    exact_relative_motion,
     inertial_to_rotating,
     rotating_frame,
     rotating_to_inertial,
@@ -45,6 +46,7 @@ __all__ = [
     "dimensionless_thrust",
     "exact_thrusting_motion",
     "intercept_thrust",
+    "scaled_exact_motion",
     "thrust_response_matrix",
     "thrusting_propagate",
 ]
@@ -386,288 +388,55 @@ def exact_thrusting_motion(state0, thrust, t, n, a, *, rtol=1e-12, atol=1e-12):
     return rel.reshape((t.size,) + state0.shape)
 
 
-# Eades's worked examples of Section V.5: particles ejected from the target with zero
-# initial state and unit (unscaled) dimensionless thrusts. The report prints no table,
-# only the trace geometry in words and formulas (centres, semi-axes, drift rates, slopes),
-# so those are the "printed" values; the "computed" ones are measured on the library's
-# solution by a least-squares fit, not taken from Eades's formulas.
+def scaled_exact_motion(state0, thrust, phi, scale, *, rtol=1e-12, atol=1e-12):
+    """The exact motion of a scaled-down copy of a dimensionless problem, scaled back up.
 
-#: One revolution sampled finely enough for the fits and the maximum search below.
-_EXAMPLE_PHI = np.linspace(0.0, 4.0 * np.pi, 4001)
+    A linear solution in Eades's dimensionless variables is homogeneous of degree one in the
+    initial state and the thrust, so a unit case stands for all its multiples; the exact
+    motion is not. This is the exact motion (both satellites integrated in inertial space)
+    from ``scale * state0`` under ``scale * thrust``, divided by ``scale``: in the units of
+    the linear solution it differs from it by an amount of the order of ``scale`` (the
+    neglected terms are quadratic), and tends to it as ``scale`` shrinks.
 
+    Parameters
+    ----------
+    state0 : array_like
+        Dimensionless relative states, shape (6,) or (m, 6).
+    thrust : array_like
+        Dimensionless thrusts ``tau``, shape (3,) or (m, 3); zero for coasting (then
+        :func:`hodolib.relative.motion.exact_relative_motion` integrates it).
+    phi : array_like
+        1-D array of target angles (dimensionless times).
+    scale : float
+        The factor, > 0 (a separation of ``scale`` target radii for a unit state).
+    rtol, atol : float, optional
+        Integrator tolerances (canonical units, before the division by ``scale``).
 
-def _ejected(tau):
-    return thrusting_propagate(np.zeros(6), tau, _EXAMPLE_PHI, 1.0)
-
-
-def _decompose(values):
-    """Split a trace coordinate into its secular part ``c0 + c1 phi + c2 phi**2`` and its
-    oscillation ``p cos phi + q sin phi`` (the solution lies exactly in this span)."""
-    basis = np.stack(
-        [np.ones_like(_EXAMPLE_PHI), _EXAMPLE_PHI, _EXAMPLE_PHI**2, np.cos(_EXAMPLE_PHI),
-         np.sin(_EXAMPLE_PHI)], axis=-1)  # fmt: skip
-    coef, *_ = np.linalg.lstsq(basis, values, rcond=None)
-    return coef
-
-
-def _ellipse(u, v):
-    """Centre, semi-axes (major, minor) and major-axis angle (degrees, from the u axis) of
-    the trace (u, v) with its drift removed: the centre is the constant term, the axes
-    those of the ellipse ``M (cos, sin)`` whose columns are the oscillation coefficients."""
-    cu, cv = _decompose(u), _decompose(v)
-    m = np.array([[cu[3], cu[4]], [cv[3], cv[4]]])
-    w, vec = np.linalg.eigh(m @ m.T)
-    major = vec[:, 1] * np.sign(vec[0, 1] if vec[0, 1] != 0 else 1.0)
-    return (
-        {
-            "centre_u": float(cu[0]),
-            "centre_v": float(cv[0]),
-            "semi_major": float(np.sqrt(w[1])),
-            "semi_minor": float(np.sqrt(max(w[0], 0.0))),
-            "major_axis_angle_deg": float(np.degrees(np.arctan2(major[1], major[0]))),
-        },
-        cu,
-        cv,
-    )
-
-
-def _result(item_id, computed, printed):
-    computed = {k: float(v) for k, v in computed.items()}
-    printed = {k: float(v) for k, v in printed.items()}
-    return {
-        "id": item_id,
-        "computed": computed,
-        "printed": printed,
-        "difference": {k: computed[k] - printed[k] for k in printed},
-    }
-
-
-def example_tau_xi():
-    """Eades V.5.2: radial thrust ``tau_xi = 1`` from a zero state (eqs. V.4, V.5, Fig. V.1).
-
-    Printed: the (xi, eta) ellipse centred at (tau_xi, 0) with semi-axes 2 tau_xi (along
-    eta) and tau_xi, drifting along eta at 2 |tau_xi|; the hodograph ellipse centred at
-    (0, -2 tau_xi), semi-axes 2 tau_xi and tau_xi, without drift.
+    Returns
+    -------
+    ndarray
+        Shape ``(len(phi),) + state0.shape``.
 
     Examples
     --------
-    >>> out = example_tau_xi()
-    >>> max(abs(d) for d in out["difference"].values()) < 1e-9
+    A unit radial impulse, flown at 1e-4 of the orbital speed, returns after a revolution
+    to within a distance of the order of 1e-4 (in units of the unit case):
+
+    >>> s = scaled_exact_motion([0, 0, 0, 1.0, 0, 0], np.zeros(3), [0.0, 2 * np.pi], 1e-4)
+    >>> bool(1e-5 < np.linalg.norm(s[-1, :3]) < 1e-3)
     True
+    >>> scaled_exact_motion(np.zeros(6), np.zeros(3), [1.0], 0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: scale must lie in (0, inf]; got 0.0
     """
-    s = _ejected([1.0, 0.0, 0.0])
-    traj, _, ceta = _ellipse(s[:, 0], s[:, 1])
-    hodo, cxp, cep = _ellipse(s[:, 3], s[:, 4])
-    computed = {
-        "trajectory_centre_xi": traj["centre_u"],
-        "trajectory_centre_eta": traj["centre_v"],
-        "trajectory_semi_major": traj["semi_major"],
-        "trajectory_semi_minor": traj["semi_minor"],
-        "eta_drift_rate": abs(ceta[1]),
-        "hodograph_centre_xi": hodo["centre_u"],
-        "hodograph_centre_eta": hodo["centre_v"],
-        "hodograph_semi_major": hodo["semi_major"],
-        "hodograph_semi_minor": hodo["semi_minor"],
-        "hodograph_drift": float(np.hypot(np.hypot(cxp[1], cxp[2]), np.hypot(cep[1], cep[2]))),
-    }
-    printed = {
-        "trajectory_centre_xi": 1.0, "trajectory_centre_eta": 0.0,
-        "trajectory_semi_major": 2.0, "trajectory_semi_minor": 1.0, "eta_drift_rate": 2.0,
-        "hodograph_centre_xi": 0.0, "hodograph_centre_eta": -2.0,
-        "hodograph_semi_major": 2.0, "hodograph_semi_minor": 1.0, "hodograph_drift": 0.0,
-    }  # fmt: skip
-    return _result("eades:example:V.5.2-tau-xi", computed, printed)
-
-
-def example_tau_eta():
-    """Eades V.5.3: along-track thrust ``tau_eta = 1`` from a zero state (eq. V.6, Fig. V.2).
-
-    Printed: a one-to-two displacement ellipse (drifting along xi at a fixed rate
-    "~ tau_eta" and accelerating along eta, no numbers given); the hodograph ellipse (V.6)
-    centred at (2 tau_eta, 0) with semi-axes 4 tau_eta (along eta') and 2 tau_eta.
-
-    Examples
-    --------
-    >>> out = example_tau_eta()
-    >>> max(abs(d) for d in out["difference"].values()) < 1e-9
-    True
-    """
-    s = _ejected([0.0, 1.0, 0.0])
-    traj, _, _ = _ellipse(s[:, 0], s[:, 1])
-    hodo, _, _ = _ellipse(s[:, 3], s[:, 4])
-    computed = {
-        "trajectory_axis_ratio": traj["semi_major"] / traj["semi_minor"],
-        "hodograph_centre_xi": hodo["centre_u"],
-        "hodograph_centre_eta": hodo["centre_v"],
-        "hodograph_semi_major": hodo["semi_major"],
-        "hodograph_semi_minor": hodo["semi_minor"],
-    }
-    printed = {
-        "trajectory_axis_ratio": 2.0, "hodograph_centre_xi": 2.0, "hodograph_centre_eta": 0.0,
-        "hodograph_semi_major": 4.0, "hodograph_semi_minor": 2.0,
-    }  # fmt: skip
-    return _result("eades:example:V.5.3-tau-eta", computed, printed)
-
-
-def example_tau_xi_eta():
-    """Eades V.5.4: thrusts ``tau_xi = tau_eta = 1`` from a zero state (eqs. V.7, Fig. V.3).
-
-    Printed: the displacement ellipse (V.7a) centred at (tau_xi, 4 tau_eta) with
-    semi-axes ``2 sqrt(tau_xi**2 + 4 tau_eta**2)`` and ``sqrt(...)``, drifting at
-    ``|xi|_drift = 2 |tau_eta|`` and ``|eta|_drift = 6 |tau_eta|``; the hodograph ellipse
-    (V.7b) centred at (2 tau_eta, -2 tau_xi), same semi-axes, drifting at
-    ``|eta'|_drift = 3 |tau_eta|``. The computed ``eta_drift`` is the magnitude of the
-    eta acceleration of the secular part, ``|d**2 eta_sec / d phi**2|`` (its rate is not
-    constant); it is 3, and no reading of the report's 6 has been found.
-
-    Examples
-    --------
-    >>> out = example_tau_xi_eta()
-    >>> round(out["difference"]["eta_drift"], 9)
-    -3.0
-    """
-    s = _ejected([1.0, 1.0, 0.0])
-    traj, cxi, ceta = _ellipse(s[:, 0], s[:, 1])
-    hodo, _, cep = _ellipse(s[:, 3], s[:, 4])
-    computed = {
-        "trajectory_centre_xi": traj["centre_u"],
-        "trajectory_centre_eta": traj["centre_v"],
-        "trajectory_semi_major": traj["semi_major"],
-        "trajectory_semi_minor": traj["semi_minor"],
-        "xi_drift": abs(cxi[1]),
-        "eta_drift": abs(2.0 * ceta[2]),
-        "hodograph_centre_xi": hodo["centre_u"],
-        "hodograph_centre_eta": hodo["centre_v"],
-        "hodograph_semi_major": hodo["semi_major"],
-        "hodograph_semi_minor": hodo["semi_minor"],
-        "hodograph_eta_drift": abs(cep[1]),
-    }
-    r = np.sqrt(5.0)
-    printed = {
-        "trajectory_centre_xi": 1.0, "trajectory_centre_eta": 4.0,
-        "trajectory_semi_major": 2.0 * r, "trajectory_semi_minor": r, "xi_drift": 2.0,
-        "eta_drift": 6.0, "hodograph_centre_xi": 2.0, "hodograph_centre_eta": -2.0,
-        "hodograph_semi_major": 2.0 * r, "hodograph_semi_minor": r,
-        "hodograph_eta_drift": 3.0,
-    }  # fmt: skip
-    return _result("eades:example:V.5.4-tau-xi-eta", computed, printed)
-
-
-def _line_fit(u, v):
-    """Slope of the line through the origin fitted to (u, v), and the largest distance of
-    the trace from it relative to the trace's size."""
-    slope = float(np.dot(u, v) / np.dot(u, u))
-    off = np.abs(v - slope * u) / np.sqrt(1.0 + slope**2)
-    return slope, float(off.max() / np.abs(np.hypot(u, v)).max())
-
-
-def example_tau_xi_zeta():
-    """Eades V.5.5: thrusts ``tau_xi = tau_zeta = 1`` from a zero state (eq. V.8a, Fig. V.4).
-
-    Printed: straight traces ``xi / tau_xi = zeta / tau_zeta`` and
-    ``xi' / tau_xi = zeta' / tau_zeta`` (slope 1, no scatter).
-
-    Examples
-    --------
-    >>> out = example_tau_xi_zeta()
-    >>> max(abs(d) for d in out["difference"].values()) < 1e-12
-    True
-    """
-    s = _ejected([1.0, 0.0, 1.0])
-    slope, off = _line_fit(s[:, 0], s[:, 2])
-    slope_h, off_h = _line_fit(s[:, 3], s[:, 5])
-    computed = {
-        "zeta_over_xi": slope,
-        "distance_from_line": off,
-        "zeta_rate_over_xi_rate": slope_h,
-        "hodograph_distance_from_line": off_h,
-    }
-    printed = {
-        "zeta_over_xi": 1.0, "distance_from_line": 0.0, "zeta_rate_over_xi_rate": 1.0,
-        "hodograph_distance_from_line": 0.0,
-    }  # fmt: skip
-    return _result("eades:example:V.5.5-tau-xi-zeta", computed, printed)
-
-
-def example_tau_eta_zeta():
-    """Eades V.5.6: thrusts ``tau_eta = tau_zeta = 1`` from a zero state (eqs. V.9b, V.9c,
-    Fig. V.5).
-
-    Printed: with the drift removed, the (eta', zeta') hodograph is the line
-    ``eta' / (4 tau_eta) = zeta' / tau_zeta`` (slope 1/4); the (xi', zeta') hodograph the
-    ellipse (V.9c) centred at (2 tau_eta, 0), semi-axes 2 tau_eta and tau_zeta (two to one).
-
-    Examples
-    --------
-    >>> out = example_tau_eta_zeta()
-    >>> max(abs(d) for d in out["difference"].values()) < 1e-9
-    True
-    """
-    s = _ejected([0.0, 1.0, 1.0])
-    cep = _decompose(s[:, 4])
-    eta_rate_osc = s[:, 4] - cep[0] - cep[1] * _EXAMPLE_PHI - cep[2] * _EXAMPLE_PHI**2
-    slope, off = _line_fit(eta_rate_osc, s[:, 5])
-    hodo, _, _ = _ellipse(s[:, 3], s[:, 5])
-    computed = {
-        "zeta_rate_over_eta_rate": slope,
-        "distance_from_line": off,
-        "hodograph_centre_xi": hodo["centre_u"],
-        "hodograph_centre_zeta": hodo["centre_v"],
-        "hodograph_semi_major": hodo["semi_major"],
-        "hodograph_semi_minor": hodo["semi_minor"],
-    }
-    printed = {
-        "zeta_rate_over_eta_rate": 0.25, "distance_from_line": 0.0,
-        "hodograph_centre_xi": 2.0, "hodograph_centre_zeta": 0.0,
-        "hodograph_semi_major": 2.0, "hodograph_semi_minor": 1.0,
-    }  # fmt: skip
-    return _result("eades:example:V.5.6-tau-eta-zeta", computed, printed)
-
-
-def example_tau_all():
-    """Eades V.5.7: thrusts ``tau_xi = tau_eta = tau_zeta = 1`` from a zero state
-    (eqs. V.10, V.11, Fig. V.6).
-
-    Printed: ``tan beta = zeta'(xi'_max) / xi'_max`` by eq. (V.11), ``1 / (2 sqrt 5 + 5)``
-    for unit thrusts, said to be the inclination of the hodograph's major axis; the
-    hodograph "a two-to-one ellipse"; and the (xi, zeta) trace (V.10),
-    ``xi = (tau_xi / tau_zeta) zeta + 2 tau_eta (1 - cos phi_T)``. Computed: ``tan beta``
-    at the numerically located maximum of xi'; the actual major-axis inclination and
-    axis ratio of the hodograph ellipse; the largest residual of the printed (V.10) and of
-    the corrected form with ``(phi_T - sin phi_T)``.
-
-    Examples
-    --------
-    >>> out = example_tau_all()
-    >>> abs(out["difference"]["tan_beta"]) < 1e-9
-    True
-    >>> round(out["computed"]["major_axis_angle_deg"], 2), round(out["printed"]["major_axis_angle_deg"], 2)
-    (13.28, 6.03)
-    """  # noqa: E501
-    s = _ejected([1.0, 1.0, 1.0])
-    # Refine the sampled maximum of xi' over the first revolution by a parabola through
-    # the three samples around it (error far below the 1e-9 of the comparison).
-    first = _EXAMPLE_PHI <= 2.0 * np.pi
-    i = int(np.argmax(s[first, 3]))
-    h = _EXAMPLE_PHI[1] - _EXAMPLE_PHI[0]
-    y0, y1, y2 = s[i - 1, 3], s[i, 3], s[i + 1, 3]
-    phi_max = _EXAMPLE_PHI[i] + 0.5 * h * (y0 - y2) / (y0 - 2.0 * y1 + y2)
-    at_max = thrusting_propagate(np.zeros(6), [1.0, 1.0, 1.0], phi_max, 1.0)
-    hodo, _, _ = _ellipse(s[:, 3], s[:, 5])
-    phi = _EXAMPLE_PHI
-    computed = {
-        "tan_beta": at_max[5] / at_max[3],
-        "major_axis_angle_deg": hodo["major_axis_angle_deg"],
-        "axis_ratio": hodo["semi_major"] / hodo["semi_minor"],
-        "v10_residual": np.abs(s[:, 0] - s[:, 2] - 2.0 * (1.0 - np.cos(phi))).max(),
-        "v10_corrected_residual": np.abs(s[:, 0] - s[:, 2] - 2.0 * (phi - np.sin(phi))).max(),
-    }
-    tan_beta = 1.0 / (2.0 * np.sqrt(5.0) + 5.0)
-    printed = {
-        "tan_beta": tan_beta,
-        "major_axis_angle_deg": np.degrees(np.arctan(tan_beta)),
-        "axis_ratio": 2.0,
-        "v10_residual": 0.0,
-        "v10_corrected_residual": 0.0,
-    }
-    return _result("eades:example:V.5.7-tau-all", computed, printed)
+    scale = float(positive("scale", scale))
+    state0 = vectors("state0", state0, dims=(6,))
+    thrust = vectors("thrust", thrust, dims=(3,))
+    if not thrust.any():
+        out = exact_relative_motion(scale * state0, phi, 1.0, 1.0, rtol=rtol, atol=atol)
+    else:
+        out = exact_thrusting_motion(
+            scale * state0, scale * thrust, phi, 1.0, 1.0, rtol=rtol, atol=atol
+        )
+    return out / scale

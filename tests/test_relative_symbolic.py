@@ -1,12 +1,12 @@
-"""Tests of hodolib.relative.symbolic: the truncation in the separation and the numerical
-evaluation of closed-form solutions."""
+"""Tests of hodolib.relative.symbolic: Newton's attraction from its potential, the truncation
+in the separation and the numerical evaluation of closed-form solutions."""
 
 import numpy as np
 import pytest
 import sympy as sp
 
 from hodolib.relative.motion import cw_propagate
-from hodolib.relative.symbolic import solution_function, truncated_series
+from hodolib.relative.symbolic import inverse_square_gravity, solution_function, truncated_series
 
 x, y, z, r = sp.symbols("x y z r", positive=True)
 
@@ -72,6 +72,24 @@ def test_solution_function_broadcasts_constant_forms():
     assert np.array_equal(out[..., 2], [[0.0, 0.0], [1.0, 1.0]])
 
 
+def test_inverse_square_gravity_matches_kepler_acceleration():
+    # The gradient of -mu/|r| at random points against -mu r / |r|^3, in the plane and in space.
+    mu = sp.Symbol("mu", positive=True)
+    X, Y, Z = sp.symbols("X Y Z", real=True)
+    rng = np.random.default_rng(3)
+    for position in ((X, Y), (X, Y, Z)):
+        components, radial = inverse_square_gravity(mu, position, distance=r)
+        assert sp.simplify(radial + mu / r**2) == 0
+        f = sp.lambdify((mu, *position), components)
+        points = rng.normal(size=(20, len(position)))
+        norm = np.linalg.norm(points, axis=-1, keepdims=True)
+        got = np.stack(np.broadcast_arrays(*f(2.5, *points.T)), -1)
+        assert np.allclose(got, -2.5 * points / norm**3, rtol=1e-14, atol=0)
+    # without a distance symbol the radial part is in the coordinates
+    _, radial = inverse_square_gravity(mu, (X, Y, Z))
+    assert sp.simplify(radial + mu / (X**2 + Y**2 + Z**2)) == 0
+
+
 @pytest.mark.parametrize(
     ("call", "match"),
     [
@@ -79,6 +97,8 @@ def test_solution_function_broadcasts_constant_forms():
         (lambda: truncated_series(x, (), 1), "non-empty list of sympy symbols"),
         (lambda: truncated_series(x, (x + 1,), 1), "non-empty list of sympy symbols"),
         (lambda: solution_function([x * y], [x], z), r"still contain \[y\]"),
+        (lambda: inverse_square_gravity(r, (x,)), "two or three sympy symbols"),
+        (lambda: inverse_square_gravity(r, (x + 1, y)), "two or three sympy symbols"),
         (lambda: solution_function([x], [x], z)(np.zeros((2, 2)), np.zeros((2, 1))), "1-D"),
         (lambda: solution_function([x], [x], z)(np.zeros(2), np.zeros((2, 3))), r"\(m, 1\)"),
         (lambda: solution_function([x], [x], z)(np.zeros(2), np.full((2, 1), np.nan)), "finite"),

@@ -37,6 +37,8 @@ def _drawn_texts(fig, renderer):
     for axis in fig.findobj(Axis):
         every = axis.get_major_ticks() + axis.get_minor_ticks()
         skip |= {id(label) for tick in every for label in (tick.label1, tick.label2)}
+        if axis.axes is None or not axis.axes.axison or not axis.get_visible():
+            continue  # an axes drawn without its axes shows none of its tick labels
         # only the ticks inside the view are drawn; the others keep stale positions
         for tick in axis._update_ticks():
             for label in (tick.label1, tick.label2):
@@ -46,8 +48,21 @@ def _drawn_texts(fig, renderer):
     for text in fig.findobj(Text):
         if id(text) in skip or not text.get_visible() or not text.get_text().strip():
             continue
-        out.append((f"text {text.get_text()!r}", text.get_window_extent(renderer)))
+        out.append((f"text {text.get_text()!r}", _extent(text, renderer)))
     return out
+
+
+def _extent(text, renderer):
+    """A text's drawn box; a text of a 3-D axes is measured where its projection puts it
+    (between draws it keeps its 3-D coordinates, which are not display positions)."""
+    from matplotlib import cbook
+    from mpl_toolkits.mplot3d import art3d, proj3d
+
+    if isinstance(text, art3d.Text3D) and text.axes is not None:
+        x, y, _ = proj3d.proj_transform(*text.get_position_3d(), text.axes.M)
+        with cbook._setattr_cm(text, _x=x, _y=y):
+            return text.get_window_extent(renderer)
+    return text.get_window_extent(renderer)
 
 
 def _overlap(a, b):

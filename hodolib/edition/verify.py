@@ -45,13 +45,16 @@ RECORDS = []
 #: later results of the report.
 ORIGINS = ("misprint or OCR", "author")
 
-#: The kinds of reference a check compares with. The first four are independent of the
-#: closed form checked; the last is a consistency check, not a check against physics.
+#: The kinds of reference a check compares with. All but the last are independent of the
+#: closed form checked ("symbolic proof": a claim about a formula proven in sympy, such as
+#: which symbols it depends on); the last is a consistency check, not a check against
+#: physics.
 REFERENCE_KINDS = (
     "integration",
     "finite differences",
     "independent library",
     "construction",
+    "symbolic proof",
     "same formula",
 )
 
@@ -473,9 +476,9 @@ def check(
     against : str
         What the independent computation is.
     kind : str
-        What kind of reference it is, one of :data:`REFERENCE_KINDS`. Only the first four
-        check the item against physics; ``"same formula"`` (the same closed form in another
-        form, or a library function that holds it) is recorded as a consistency check.
+        What kind of reference it is, one of :data:`REFERENCE_KINDS`. All but
+        ``"same formula"`` (the same closed form in another form, or a library function
+        that holds it) check the item; that one is recorded as a consistency check.
     parameters : str, optional
         The parameter sets used.
     headroom_reason : str, optional
@@ -799,6 +802,7 @@ def claim_erratum(
     what,
     demonstration,
     origin=None,
+    kind=None,
     bounds=None,
     headroom_reason=None,
 ):
@@ -821,8 +825,9 @@ def claim_erratum(
         The cases tested and how.
     origin : {"misprint or OCR", "author"}
         See :data:`ORIGINS` (the effect of a false claim is ``"false claim"``).
-    bounds, headroom_reason
-        Numeric thresholds of the corrected claim, as for :func:`claim`.
+    kind, bounds, headroom_reason
+        The kind of the tested cases and the numeric thresholds of the corrected claim, as
+        for :func:`claim`.
 
     Examples
     --------
@@ -875,6 +880,7 @@ def claim_erratum(
         c,
         statement=corrected,
         how=demonstration,
+        kind=kind,
         bounds=bounds,
         headroom_reason=headroom_reason,
     )

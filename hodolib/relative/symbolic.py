@@ -9,6 +9,9 @@ derivations and checks:
   one bookkeeping parameter, and kept to a given total order (:func:`truncated_series`);
 - the *evaluation of a closed-form solution* in its initial values and time, over stacked
   initial states and a grid of times (:func:`solution_function`).
+
+The derivations start from Newton's law of gravitation, the acceleration of a point in the
+potential of a central mass (:func:`inverse_square_gravity`).
 """
 
 import numpy as np
@@ -16,7 +19,7 @@ import sympy as sp
 
 from hodolib.twobody.validation import finite
 
-__all__ = ["solution_function", "truncated_series"]
+__all__ = ["inverse_square_gravity", "solution_function", "truncated_series"]
 
 
 def truncated_series(expr, small, order=1):
@@ -128,3 +131,62 @@ def solution_function(expressions, initial, time, *, subs=None):
         return np.stack([np.broadcast_to(f(*columns, tt), shape) for f in functions], axis=-1)
 
     return evaluate
+
+
+def inverse_square_gravity(mu, position, distance=None):
+    """Newton's attraction of a central mass, from its potential, and its radial part.
+
+    The acceleration of a point at ``position`` is ``-grad U`` with the potential
+    ``U = -mu / |r|`` of a spherical central mass, differentiated by sympy in inertial
+    Cartesian coordinates. Its component along the unit vector ``r / |r|`` is returned too,
+    after proving that nothing is left across it (the attraction is central).
+
+    Parameters
+    ----------
+    mu : sympy expression
+        The gravitational parameter ``G M``.
+    position : sequence of sympy symbols
+        The inertial Cartesian coordinates of the point (two or three).
+    distance : sympy symbol, optional
+        A symbol for ``|r|``, in which the radial component is then written.
+
+    Returns
+    -------
+    components : list of sympy expressions
+        The Cartesian components of the acceleration.
+    radial : sympy expression
+        The component along ``r / |r|``: ``-mu / |r|**2``.
+
+    Raises
+    ------
+    ValueError
+        If ``position`` is not two or three sympy symbols.
+
+    Examples
+    --------
+    >>> X, Y, Z = sp.symbols("X Y Z", real=True)
+    >>> mu, r = sp.symbols("mu r", positive=True)
+    >>> components, radial = inverse_square_gravity(mu, (X, Y, Z), distance=r)
+    >>> radial
+    -mu/r**2
+    >>> components[0]
+    -X*mu/(X**2 + Y**2 + Z**2)**(3/2)
+    >>> inverse_square_gravity(mu, (X,))
+    Traceback (most recent call last):
+    ...
+    ValueError: position must be two or three sympy symbols; got (X,)
+    """
+    position = tuple(position)
+    if len(position) not in (2, 3) or not all(isinstance(c, sp.Symbol) for c in position):
+        raise ValueError(f"position must be two or three sympy symbols; got {position!r}")
+    squared = sum(c**2 for c in position)
+    potential = -mu / sp.sqrt(squared)
+    components = [-sp.diff(potential, c) for c in position]
+    unit = [c / sp.sqrt(squared) for c in position]
+    radial = sp.simplify(sum(a * u for a, u in zip(components, unit, strict=True)))
+    across = [sp.simplify(a - radial * u) for a, u in zip(components, unit, strict=True)]
+    if any(a != 0 for a in across):  # pragma: no cover - a central potential
+        raise ValueError(f"the attraction has a part across the radius: {across}")
+    if distance is not None:
+        radial = sp.simplify(radial.subs(squared, distance**2))
+    return components, radial

@@ -30,6 +30,7 @@ parts:
           - file: eades/A2-circular-target-solution
           - file: eades/A3-dimensionless-accuracy
           - file: eades/B-shell-coordinates
+          - file: eades/B6-linear-solution
           - file: eades/C-line-of-sight
           - file: eades/D-thrusting
           - file: eades/E-second-order

@@ -25,7 +25,8 @@ parts:
           - file: eades/03a-ejected-objects
           - file: eades/03b-intercept-rendezvous
           - file: eades/04-second-order
-          - file: eades/05-thrusting-particle
+          - file: eades/05a-thrusting-intercept
+          - file: eades/05b-thrusting-ejected
           - file: eades/A1-linearized-equations
           - file: eades/A2-circular-target-solution
           - file: eades/A3-dimensionless-accuracy

@@ -175,3 +175,46 @@ def test_scaled_exact_motion_tends_to_the_linear_solution():
     )
     with pytest.raises(ValueError, match="scale must lie in"):
         th.scaled_exact_motion(state0, tau, phi, -1.0)
+
+
+def test_symbolic_solution_is_the_library_propagation():
+    # The dsolve solution and the matrix form of the library share no algebra.
+    import sympy as sp
+
+    sol = th.symbolic_solution()
+    fn = sp.lambdify((sol["phi"], *sol["state0"], *sol["taus"]), sol["solution"])
+    rng = np.random.default_rng(5)
+    state0, tau = rng.normal(size=6), rng.normal(size=3)
+    for phi in (0.0, 0.7, 5.3):
+        expected = th.thrusting_propagate(state0, tau, phi, 1.0)
+        np.testing.assert_allclose(fn(phi, *state0, *tau), expected, rtol=1e-12, atol=1e-12)
+
+
+def test_symbolic_solution_satisfies_the_thrusting_equations():
+    import sympy as sp
+
+    sol = th.symbolic_solution()
+    phi, (tx, te, tz) = sol["phi"], sol["taus"]
+    x, y, z, xd, yd, zd = sol["solution"]
+    residuals = (
+        xd.diff(phi) - 2 * yd - 3 * x - tx,
+        yd.diff(phi) + 2 * xd - te,
+        zd.diff(phi) + z - tz,
+    )
+    assert all(sp.simplify(r) == 0 for r in residuals)
+    assert th.symbolic_solution() is sol
+
+
+def test_integrated_linear_equations_match_the_closed_form():
+    rng = np.random.default_rng(9)
+    state0, tau = rng.normal(size=(3, 6)), rng.normal(size=(3, 3))
+    phi = np.linspace(0.0, 4 * np.pi, 9)
+    out = th.integrate_linear_thrusting(state0, tau, phi)
+    assert out.shape == (9, 3, 6)
+    expected = th.thrusting_propagate(state0, tau, phi[:, None], 1.0)
+    np.testing.assert_allclose(out, expected, atol=1e-10 * np.abs(expected).max())
+
+
+def test_integrate_linear_thrusting_rejects_mismatched_thrusts():
+    with pytest.raises(ValueError, match="does not match state0"):
+        th.integrate_linear_thrusting(np.zeros((2, 6)), np.zeros((3, 3)), [0.0, 1.0])

@@ -158,7 +158,12 @@ def build_ledger(records_by_chapter):
 def _ledger_item(row, recorded):
     layers_seen = Counter(r["layer"] for _, r in recorded)
     chapters = Counter(ch for ch, _ in recorded)
-    definition = any(r.get("definition") for _, r in recorded if r["layer"] == "transcribed")
+    # a definition, or a number the report computed: neither is derived in sympy
+    definition = any(
+        r.get("definition") or r.get("numeric_result")
+        for _, r in recorded
+        if r["layer"] == "transcribed"
+    )
     kind = row["kind"]
     transcribed = layers_seen["transcribed"] > 0
     derived = layers_seen["derived"] > 0

@@ -71,7 +71,7 @@ class VerificationError(AssertionError):
 # layer 1: transcription
 
 
-def transcribe(item_id, expr, *, definition=False, note=None, repair=None):
+def transcribe(item_id, expr, *, definition=False, numeric_result=False, note=None, repair=None):
     """Record an equation as the report prints it and display it with the report's number.
 
     Parameters
@@ -81,7 +81,12 @@ def transcribe(item_id, expr, *, definition=False, note=None, repair=None):
     expr : sympy expression, sympy.Eq, or list/tuple of them
         The printed equation (OCR repaired, nothing else changed).
     definition : bool
-        The item is a definition: layers 1 and 3 make it verified, with no derivation.
+        The item is a definition (or the given data of a problem): layers 1 and 3 make it
+        verified, with no derivation.
+    numeric_result : bool
+        The item is a number the report computed (a worked example's result, a value read
+        off a figure): it is recomputed and compared (layer 3), not derived in sympy, and
+        layers 1 and 3 make it verified. It is not a definition.
     note : str, optional
         How the printed form is read, where that needs saying (a convention, an ambiguous
         inverse tangent); never a correction.
@@ -122,11 +127,15 @@ def transcribe(item_id, expr, *, definition=False, note=None, repair=None):
         "id": item_id,
         "layer": "transcribed",
         "definition": bool(definition),
+        "numeric_result": bool(numeric_result),
         "latex": latex,
         "note": note,
         "repairs": repairs,
     }
-    caption = f"Transcribed from the report{' (a definition)' if definition else ''}"
+    if definition and numeric_result:
+        raise VerificationError(f"{item_id}: a computed result is not a definition")
+    kind = " (a definition)" if definition else " (a computed result)" if numeric_result else ""
+    caption = f"Transcribed from the report{kind}"
     if note:
         caption += f"; {note}"
     for r in repairs:

@@ -28,8 +28,12 @@ inertial space, the thrust added to the interceptor as a perturbing acceleration
 target's rotating axes; it shares no algebra with the linear solution.
 """
 
-import numpy as np
+from functools import lru_cache
 
+import numpy as np
+import sympy as sp
+
+from hodolib.numerics.odes import integrate_accelerations
 from hodolib.relative.motion import (
     SINGULAR_TRANSFER_RCOND,
     cw_state_transition,
@@ -45,9 +49,11 @@ __all__ = [
     "dimensional_thrust",
     "dimensionless_thrust",
     "exact_thrusting_motion",
+    "integrate_linear_thrusting",
     "intercept_thrust",
     "scaled_exact_motion",
     "thrust_response_matrix",
+    "symbolic_solution",
     "thrusting_propagate",
 ]
 
@@ -440,3 +446,107 @@ def scaled_exact_motion(state0, thrust, phi, scale, *, rtol=1e-12, atol=1e-12):
             scale * state0, scale * thrust, phi, 1.0, 1.0, rtol=rtol, atol=atol
         )
     return out / scale
+
+
+@lru_cache(maxsize=1)
+def symbolic_solution():
+    """The dimensionless thrusting problem (D.1) solved afresh in sympy, one scalar
+    equation at a time with ``dsolve``, as Eades's Appendix D does.
+
+    The along-track equation integrates once, ``eta' + 2 xi = tau_eta phi + eta'_0 +
+    2 xi_0``; the radial one then becomes ``xi'' + xi = tau_xi + 2 (eta'_0 + 2 xi_0) + 2
+    tau_eta phi``, solved with the initial values, and ``eta`` follows by quadrature. The
+    cross-track equation is solved on its own. No closed form of the report enters.
+
+    Returns
+    -------
+    dict
+        ``"phi"`` (the symbol ``varphi_T``), ``"state0"`` (the six initial-value symbols
+        ``xi_0, eta_0, zeta_0, xi'_0, eta'_0, zeta'_0``), ``"taus"`` (``tau_xi, tau_eta,
+        tau_zeta``) and ``"solution"``: the six expanded expressions ``xi, eta, zeta, xi',
+        eta', zeta'`` as functions of ``phi``. The symbols are real and carry these names,
+        so symbols made elsewhere with the same names and assumptions are the same.
+
+    Examples
+    --------
+    >>> sol = symbolic_solution()
+    >>> phi, (tx, te, tz) = sol["phi"], sol["taus"]
+    >>> xi = sol["solution"][0].subs({s: 0 for s in sol["state0"]})
+    >>> sp.simplify(xi - (tx * (1 - sp.cos(phi)) + 2 * te * (phi - sp.sin(phi))))
+    0
+    """
+    phi = sp.Symbol("varphi_T", real=True)
+    state0 = sp.symbols("xi_0 eta_0 zeta_0 xi'_0 eta'_0 zeta'_0", real=True)
+    xi_0, eta_0, zeta_0, xip_0, etap_0, zetap_0 = state0
+    taus = sp.symbols("tau_xi tau_eta tau_zeta", real=True)
+    tau_xi, tau_eta, tau_zeta = taus
+    f = sp.Function("f")
+    first_integral = etap_0 + 2 * xi_0
+    xi = sp.dsolve(
+        sp.Eq(f(phi).diff(phi, 2) + f(phi), tau_xi + 2 * first_integral + 2 * tau_eta * phi),
+        f(phi),
+        ics={f(0): xi_0, f(phi).diff(phi).subs(phi, 0): xip_0},
+    ).rhs
+    eta = eta_0 + sp.integrate(tau_eta * phi + first_integral - 2 * xi, (phi, 0, phi))
+    zeta = sp.dsolve(
+        sp.Eq(f(phi).diff(phi, 2) + f(phi), tau_zeta),
+        f(phi),
+        ics={f(0): zeta_0, f(phi).diff(phi).subs(phi, 0): zetap_0},
+    ).rhs
+    solution = [sp.expand(e) for e in (xi, eta, zeta)]
+    solution += [sp.expand(e.diff(phi)) for e in solution]
+    return {"phi": phi, "state0": state0, "taus": taus, "solution": solution}
+
+
+def integrate_linear_thrusting(state0, tau, phi, *, rtol=1e-13):
+    """The dimensionless linear equations (D.1) with a constant thrust, integrated
+    numerically (DOP853), with no closed form.
+
+    Parameters
+    ----------
+    state0 : array_like
+        Dimensionless initial states ``(xi, eta, zeta, xi', eta', zeta')``, shape (6,) or
+        (m, 6).
+    tau : array_like
+        Dimensionless thrusts, shape (3,) or (m, 3), one per state.
+    phi : array_like
+        Increasing target angles, the first being the initial one.
+    rtol : float, optional
+        The integrator's relative tolerance; the absolute one is ``1e-15`` times the
+        largest initial value or thrust.
+
+    Returns
+    -------
+    ndarray
+        Shape ``(len(phi), m, 6)``.
+
+    Examples
+    --------
+    A radial thrust from rest at the target: ``xi = tau_xi (1 - cos phi)``.
+
+    >>> out = integrate_linear_thrusting(np.zeros(6), [1.0, 0.0, 0.0], [0.0, np.pi])
+    >>> round(float(out[-1, 0, 0]), 10)
+    2.0
+    >>> integrate_linear_thrusting(np.zeros(6), [1.0, 0.0], [0.0, 1.0])
+    Traceback (most recent call last):
+    ...
+    ValueError: tau must have shape (..., 3); got shape (2,)
+    """
+    state0 = np.atleast_2d(vectors("state0", state0, dims=(6,)))
+    tau = np.atleast_2d(vectors("tau", tau, dims=(3,)))
+    try:
+        tau = np.broadcast_to(tau, state0.shape[:-1] + (3,))
+    except ValueError:
+        raise ValueError(
+            f"tau of shape {tau.shape} does not match state0 of shape {state0.shape}"
+        ) from None
+
+    def acceleration(_, q, qd):
+        return [
+            2 * qd[:, 1] + 3 * q[:, 0] + tau[:, 0],
+            -2 * qd[:, 0] + tau[:, 1],
+            -q[:, 2] + tau[:, 2],
+        ]
+
+    scale = max(np.abs(state0).max() + np.abs(tau).max(), np.finfo(float).tiny)
+    return integrate_accelerations(acceleration, state0, phi, rtol=rtol, atol=1e-15 * scale)

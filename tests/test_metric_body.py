@@ -251,3 +251,55 @@ def test_position_and_delta_bad_input():
         metric_body.delta_from_true_anomaly(0.2, float("nan"))
     with pytest.raises(ValueError, match=r"the configuration space holds ellipses only"):
         metric_body.apply_impulse([0.0, 0.0, 2.0], 0.0, 0.0, 0.5)
+
+
+@pytest.mark.parametrize("e", [0.0, 0.3, 0.9])
+def test_real_body_differences_meet_their_error_estimates(e):
+    """The second- and fourth-order differences of real impulses against the closed form,
+    within the estimates of impulse_difference_error; the fourth-order truncation estimate is
+    tight where it dominates."""
+    delta = np.array([0.0, 0.7, 2.0, np.pi, 4.5])[:, None]
+    psi = np.array([0.0, 1.0, np.pi / 2, 2.5])[None, :]
+    closed = metric_body.metric_body_surface(e, 2.0, delta, psi)
+    r, _ = metric_body.position_from_delta(e, 2.0, delta)
+    size = (np.sqrt(2 / r - 1) * 4.0)[..., None]  # v l^2 / mu at delta
+    for order, truncation in ((2, 1e-9), (4, 1e-12)):
+        dv = metric_body.impulse_difference_step(e, 2.0, delta, truncation, order=order)
+        real = metric_body.metric_body_from_impulses(e, 2.0, delta, psi, dv, order=order)
+        trunc, rnd = metric_body.impulse_difference_error(e, 2.0, delta, dv, order=order)
+        np.testing.assert_allclose(trunc, truncation, rtol=1e-12)
+        err = np.abs(real - closed) / size
+        assert np.all(err <= (2 * trunc + rnd)[..., None])
+    # at a larger step the fourth-order truncation dominates, and the estimate is within a
+    # factor of two of it (the major axis' geometric series)
+    dv = metric_body.impulse_difference_step(e, 2.0, delta, 1e-8, order=4)
+    real = metric_body.metric_body_from_impulses(e, 2.0, delta, 0.0, dv, order=4)
+    err = np.abs(real - metric_body.metric_body_surface(e, 2.0, delta, 0.0))[..., 2] / size[..., 0]
+    assert 0.3e-8 < err.max() <= 2e-8
+
+
+def test_anomaly_parameters_and_impulse_point():
+    e, theta, psi_star = 0.6, np.array([0.0, 1.0, -2.0]), np.array([0.1, 0.2, 3.0])
+    delta, psi = metric_body.anomaly_parameters(e, theta, psi_star)
+    gamma = conics.flight_path_angle(e, theta)
+    np.testing.assert_allclose(psi, psi_star - gamma)
+    # delta at the vacant focus sees the position at the true anomaly theta
+    np.testing.assert_allclose(
+        np.angle(np.exp(1j * (metric_body.position_from_delta(e, 1.0, delta)[1] - theta))),
+        0.0,
+        atol=1e-13,
+    )
+    np.testing.assert_allclose(
+        metric_body.impulse_point(e, 1.0, theta, psi_star),
+        metric_body.metric_body_surface(e, 1.0, delta, psi),
+    )
+
+
+def test_spatial_body_of_a_planar_impulse_stays_in_the_plane():
+    """An impulse in the orbital plane changes neither i nor Ω; one normal to it changes them
+    and leaves a unchanged (the energy is quadratic in it)."""
+    args = (1.3, 0.3, 0.5, 0.4, 0.6, 2.0)
+    in_plane = metric_body.spatial_metric_body(*args, 0.7, 0.0)
+    normal = metric_body.spatial_metric_body(*args, 0.0, np.pi / 2)
+    np.testing.assert_allclose(in_plane[2:4], 0.0, atol=1e-8)
+    assert abs(normal[0]) < 1e-8 and np.abs(normal[2:4]).min() > 1e-2

@@ -4,9 +4,8 @@ import re
 
 import numpy as np
 import pytest
-from scipy.optimize import minimize
 
-from hodolib.busemann import configuration_space, orbit_variation
+from hodolib.busemann import configuration_space, orbit_variation, transfers
 from hodolib.busemann import multiple_impulse as mi
 from hodolib.busemann import necessary_condition as nc
 from hodolib.twobody import conics
@@ -14,35 +13,13 @@ from hodolib.twobody import conics
 E_SET = [1e-6, 0.05, 0.3, 0.6, 0.9, 0.99]
 
 
-def _brute_force_escape(e, ell):
-    """min |Δv| over position and direction with |v + Δv| = v_esc, from state vectors."""
-    p = 0.5 * ell * (1.0 - e * e)
-    nu = np.radians(np.arange(0.0, 360.0, 2.0))
-    r, v = conics.perifocal_state(p, e, nu)
-    speed2 = np.sum(v * v, axis=-1)
-    esc2 = 2.0 / np.linalg.norm(r, axis=-1)
-    phi = np.radians(np.arange(0.0, 360.0, 2.0))
-    d = np.stack([np.cos(phi), np.sin(phi)], axis=-1)
-    along = v[:, None, :2] @ d[None, :, :, None]
-    along = along[..., 0, 0]
-    # |v + s d|² = v_esc²: the positive root s of s² + 2 (v·d) s + v² - v_esc² = 0.
-    cost = -along + np.sqrt(along**2 + esc2[:, None] - speed2[:, None])
-    i, j = np.unravel_index(np.argmin(cost), cost.shape)
-
-    def f(x):
-        rr, vv = conics.perifocal_state(p, e, x[0])
-        a = vv[0] * np.cos(x[1]) + vv[1] * np.sin(x[1])
-        return -a + np.sqrt(a * a + 2.0 / np.linalg.norm(rr) - vv @ vv)
-
-    res = minimize(f, [nu[i], phi[j]], method="Nelder-Mead", options=dict(xatol=1e-12, fatol=1e-15))
-    return res.fun
-
-
 @pytest.mark.parametrize("e", E_SET)
 @pytest.mark.parametrize("ell", [1.0, 3.7])
 def test_minimum_escape_impulse_is_the_brute_force_minimum(e, ell):
-    """Eq. (53) against a search over every position and direction (Nelder-Mead, 1e-12)."""
-    assert mi.minimum_escape_impulse(e, ell) == pytest.approx(_brute_force_escape(e, ell), abs=1e-9)
+    """Eq. (53) against a search over every position and direction (grid, Nelder-Mead and
+    Newton's method on the gradient, from state vectors)."""
+    searched, _, _ = transfers.searched_escape_impulse(0.5 * ell * (1.0 - e * e), e)
+    assert mi.minimum_escape_impulse(e, ell) == pytest.approx(searched, abs=1e-9)
 
 
 def test_minimum_escape_impulse_matches_configuration_space():
@@ -65,6 +42,19 @@ def test_lip_margin_agrees_with_the_necessary_condition():
         clear = np.abs(m) > 1e-9
         assert np.array_equal((m > 0)[clear], inside[clear])
         assert inside.any()
+
+
+def test_lip_margin_of_many_orbits_at_once_is_that_of_each():
+    """The margin over an array of eccentricities (one search grid per orbit) equals the
+    margins computed one orbit at a time."""
+    e = np.array([0.2, 0.523, 0.6, 0.6, 0.93])
+    theta = np.radians([40.0, -80.0, 150.0, 150.0, 120.0])
+    psi = np.radians([3.0, -8.0, 10.0, -170.0, 20.0])
+    m, edge = mi.lip_margin(e, theta, psi)
+    for k in range(e.size):
+        mk, ek = mi.lip_margin(float(e[k]), theta[k], psi[k])
+        assert (m[k] == mk or (np.isinf(m[k]) and np.isinf(mk))) and edge[k] == ek
+    assert np.isinf(m[-1]) and np.isfinite(m[:-1]).all()
 
 
 def test_partner_is_a_bitangent_endpoint():
@@ -102,12 +92,7 @@ def test_exact_arc_end_matches_integration_and_a_fine_scan():
     # A scan of the margin every .01 in u: the end lies in the first interval that leaves.
     u = np.arange(0.01, 0.6, 0.01)
     s = orbit_variation.impulse_exact(0.6, 1.0, np.radians(150.0), np.radians(10.0), u)
-    m = np.array(
-        [
-            float(mi.lip_margin(float(a), b, np.radians(10.0))[0])
-            for a, b in zip(s.e, s.theta, strict=True)
-        ]
-    )
+    m, _ = mi.lip_margin(s.e, s.theta, np.radians(10.0))
     k = int(np.argmax(m < 0))
     assert u[k - 1] <= arc.u[-1] <= u[k]
 

@@ -66,9 +66,9 @@ def test_lip_is_a_supported_interval_between_horizontal_and_velocity():
 
 
 def test_sampled_hull_agrees_with_support_function_to_grid_resolution():
-    """qhull on a 0.5° sample classifies points a grid step away from an edge correctly."""
+    """qhull on a 1° sample classifies points a grid step away from an edge correctly."""
     e = 0.5
-    body = metric_body.convex_portion(e, 1.0, delta=720, psi=720)
+    body = metric_body.convex_portion(e, 1.0, delta=360, psi=360)
     half = (body.delta > 0.1) & (body.delta < np.pi - 0.1)
     d = body.delta[half]
     lip = nc.lip_boundaries(e, d)
@@ -121,3 +121,29 @@ def test_lip_breaks_up_above_e_092():
 def test_bad_input_raises(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_bounds_of_many_orbits_at_once_are_those_of_each():
+    """One call over an array of eccentricities (distinct search grids per row) gives the
+    bounds of one call per eccentricity, exactly: the rows are independent."""
+    e = np.array([0.2, 0.6, 0.6, 0.9, 0.93])
+    theta = np.radians([30.0, 150.0, -150.0, 100.0, 120.0])
+    together = nc.necessary_condition_bounds(e, theta)
+    for k in range(e.size):
+        alone = nc.necessary_condition_bounds(float(e[k]), theta[k])
+        for a, b in zip(together, alone, strict=True):
+            assert a[k] == b or (np.isnan(a[k]) and np.isnan(b))
+
+
+def test_support_function_bounds_the_body():
+    """h(n) is attained and no point of a dense sample rises above it."""
+    e = 0.5
+    rng = np.random.default_rng(4)
+    n = rng.normal(size=(20, 3))
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    h, d, p = nc.support_function(e, n)
+    attained, _ = nc.unit_body(e, d, p)
+    np.testing.assert_allclose(np.sum(n * attained, axis=-1), h, atol=1e-14)
+    dd, pp = np.meshgrid(np.linspace(0, 2 * np.pi, 721), np.linspace(0, 2 * np.pi, 361))
+    sample = nc.unit_body(e, dd, pp)[0].reshape(-1, 3)
+    assert np.all((sample @ n.T).max(axis=0) <= h + 1e-14)

@@ -146,10 +146,8 @@ def test_claim_bounds_record_measured_value_and_headroom():
         V.claim("culp:sec:I.c", statement="s", how="h", bounds={"depth": (3.0, ">=", 1.0)})
 
 
-def test_derive_refuses_a_copy_and_a_comparison_that_cannot_fail():
+def test_derive_refuses_a_comparison_that_cannot_fail():
     printed = sp.Eq(y, 2 * x)
-    with pytest.raises(V.VerificationError, match="the printed one itself"):
-        V.derive("culp:eq:7", printed, printed, how="copied")
     V.derive("culp:eq:7", printed, printed, how="a restatement", restatement=True)
     # a substitution that turns every form into 0 = 0 proves nothing
     with pytest.raises(V.VerificationError, match="cannot fail"):

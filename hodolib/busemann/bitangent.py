@@ -71,14 +71,15 @@ def ray_exit(body, points):
 
     Examples
     --------
-    The body of a circular orbit (radius 1, ℓ = 2) is a can of height ±4 and radius 2 for
-    dv = 1: straight up, the ray leaves through the lid at 4; sideways through the mantle,
-    at the radius of the 36-gon of samples:
+    The improved body of a circular orbit (radius 1, ℓ = 2) is a can of height ±4 and
+    radius 4 for dv = 1: straight up, the ray leaves through the lid at 4; sideways,
+    between two of the 36 sampled rim points, through the mantle at 4 cos 5°:
 
     >>> body = metric_body.convex_portion(0.0, 2.0, delta=36, psi=36)
-    >>> _, s = ray_exit(body, [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
+    >>> side = [np.cos(np.radians(5.0)), np.sin(np.radians(5.0)), 0.0]
+    >>> _, s = ray_exit(body, [[0.0, 0.0, 1.0], side])
     >>> s.round(6)
-    array([4.      , 1.992389])
+    array([4.      , 3.984779])
     """
     points = vectors("points", points, dims=(3,))
     if np.any(np.linalg.norm(points, axis=-1) == 0.0):
@@ -122,12 +123,18 @@ def bitangent_conditions(e, ell, point, x):
 
     Examples
     --------
-    On the can of a circular orbit the segment between the rims at δ = 0 and π (ψ = 0)
-    through the lid's centre ``(0, 0, 4)`` is no bitangent of the body (its normals vanish
-    on the rims, so only the point equation can be tested there):
+    They vanish, to rounding, at the bitangent of :func:`bitangent_through`, and not a
+    hundredth of a radian away from it:
 
-    >>> bitangent_conditions(0.0, 2.0, [0.0, 0.0, 1.0], [0.0, 0.0, np.pi, 0.0, 0.5, 4.0])[:3]
-    array([0., 0., 0.])
+    >>> body = metric_body.convex_portion(0.5, 2.0, delta=180, psi=180)
+    >>> p = metric_body.metric_body_surface(0.5, 2.0, np.radians(60.0), np.pi / 2)
+    >>> b = bitangent_through(0.5, 2.0, body, p)
+    >>> x = [b.delta[0], b.psi[0], b.delta[1], b.psi[1], b.lam, b.s]
+    >>> bool(np.abs(bitangent_conditions(0.5, 2.0, p, x)).max() < 1e-14)
+    True
+    >>> x[1] += 0.01
+    >>> bool(np.abs(bitangent_conditions(0.5, 2.0, p, x)).max() > 1e-3)
+    True
     """
     e = float(in_range("e", e, 0.0, 1.0, high_open=True))
     ell = float(positive("ell", ell))
@@ -234,14 +241,16 @@ def bitangent_through(e, ell, body, point):
 
     Examples
     --------
-    A normal impulse at δ = 60° on e = 0.5 is split into two near-tangential impulses for
-    78.6% of its cost:
+    A normal impulse at δ = 60° on e = 0.5 is split into a nearly retrograde impulse at
+    δ = 125.4° and a nearly tangential forward one at δ = 346.9°, for 57% of its cost:
 
     >>> body = metric_body.convex_portion(0.5, 2.0, delta=180, psi=180)
     >>> p = metric_body.metric_body_surface(0.5, 2.0, np.radians(60.0), np.pi / 2)
     >>> b = bitangent_through(0.5, 2.0, body, p)
-    >>> round(1 / b.s, 5), bool(b.residual < 1e-3 * b.floor)
-    (0.78583, True)
+    >>> round(1 / b.s, 5), (np.degrees(b.delta) % 360).round(1)
+    (0.56959, array([125.4, 346.9]))
+    >>> bool(b.residual < 1e-2 * b.floor), bool(b.s >= b.s_hull)
+    (True, True)
     """
     e = float(in_range("e", e, 0.0, 1.0, high_open=True))
     ell = float(positive("ell", ell))

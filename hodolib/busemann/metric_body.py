@@ -40,18 +40,24 @@ from hodolib.twobody.validation import finite, in_range, positive, vectors
 
 __all__ = [
     "MetricBodyHull",
+    "anomaly_parameters",
     "apply_impulse",
     "convex_portion",
     "delta_from_true_anomaly",
     "developable_surfaces",
+    "impulse_difference_error",
     "impulse_displacement",
+    "impulse_point",
+    "impulse_difference_step",
     "impulse_truncation_coefficient",
+    "metric_body_from_impulses",
     "hull_depth",
     "impulse_vector",
     "metric_body_normal",
     "metric_body_surface",
     "metric_body_xi_eta",
     "position_from_delta",
+    "spatial_metric_body",
 ]
 
 _TAU = 2.0 * np.pi
@@ -106,6 +112,39 @@ def _position(e, ell, delta):
     r = ell * (1.0 + e * e - 2.0 * e * c) / (2.0 * (1.0 - e * c))
     theta = delta + 2.0 * np.arctan2(e * np.sin(delta), 1.0 - e * c)
     return r[()], theta[()]
+
+
+def anomaly_parameters(e, theta, psi_star):
+    """Culp's (δ, ψ) of an impulse given by its true anomaly θ and its direction ψ*.
+
+    ψ* is measured from the local horizontal (eq. (52)): ``ψ = ψ* - γ``; the position is
+    ``δ = θ - 2γ`` (:func:`delta_from_true_anomaly`), in [0, 2π). γ is the flight-path angle.
+
+    Parameters
+    ----------
+    e : array_like
+        Eccentricity, in [0, 1).
+    theta, psi_star : array_like
+        Radians.
+
+    Returns
+    -------
+    delta, psi : ndarray
+
+    Examples
+    --------
+    At θ = 90° of e = 0.5, γ = atan(0.5) = 26.57°: an impulse along the velocity (ψ* = γ)
+    has ψ = 0:
+
+    >>> d, p = anomaly_parameters(0.5, np.pi / 2, np.arctan(0.5))
+    >>> round(float(np.degrees(d)), 6), round(float(p), 12) + 0.0
+    (36.869898, 0.0)
+    """
+    e = _eccentricity(e)
+    theta = finite("theta", theta)
+    psi_star = finite("psi_star", psi_star)
+    gamma = conics.flight_path_angle(e, theta)
+    return np.mod(theta - 2.0 * gamma, _TAU)[()], (psi_star - gamma)[()]
 
 
 def delta_from_true_anomaly(e, theta):
@@ -244,6 +283,24 @@ def _surface(e, ell, delta, psi, dv, mu):
     xi, eta = a_xi * np.cos(psi), b_eta * np.sin(psi)
     c, s = np.cos(delta), np.sin(delta)
     return np.stack([xi * c + eta * s, xi * s - eta * c, xi], axis=-1)
+
+
+def impulse_point(e, ell, theta, psi_star, dv=1.0, mu=1.0):
+    """The point of the metric body of the impulse at true anomaly θ, direction ψ*.
+
+    :func:`metric_body_surface` at the parameters of :func:`anomaly_parameters`: Culp's
+    construction (II.g) gives impulses by θ and ψ* (from the local horizontal, eq. (52)).
+
+    Examples
+    --------
+    At periapsis ψ* = ψ and δ = θ = 0:
+
+    >>> here = impulse_point(0.5, 2.0, 0.0, 0.3)
+    >>> bool(np.allclose(here, metric_body_surface(0.5, 2.0, 0.0, 0.3)))
+    True
+    """
+    delta, psi = anomaly_parameters(e, theta, psi_star)
+    return metric_body_surface(e, ell, delta, psi, dv, mu)
 
 
 def metric_body_normal(e, ell, delta, psi, dv=1.0, mu=1.0):
@@ -442,6 +499,71 @@ def impulse_displacement(e, ell, delta, psi, dv, mu=1.0):
     return change * np.array([-1.0, -1.0, 1.0])
 
 
+def metric_body_from_impulses(e, ell, delta, psi, dv, mu=1.0, *, order=2):
+    """The metric body per unit dv from real impulses: a central difference of the orbit change.
+
+    The real first-order change of the orbit's point, with nothing linearised: the
+    displacements of :func:`impulse_displacement` for the impulses ``±dv`` (and ``±2 dv``)
+    combined by a central difference in ``dv``. It tends to :func:`metric_body_surface`
+    with ``dv = 1``. With ``order=2``, ``(X(dv) - X(-dv)) / (2 dv)``, whose truncation is
+    ``κ dv²`` of the local size ``v ℓ² / μ`` (:func:`impulse_truncation_coefficient`); with
+    ``order=4`` the five-point stencil of
+    :func:`hodolib.numerics.differences.central_difference`, truncation ``O(dv⁴)``. Rounding
+    adds about ``eps ℓ (ℓ / r) / dv`` of the local size.
+
+    Parameters
+    ----------
+    e, ell, delta, psi : array_like
+        Orbit, position and direction (as for :func:`impulse_displacement`).
+    dv : array_like
+        The step, > 0 (one, or one per case).
+    mu : array_like, optional
+        Gravitational parameter.
+    order : {2, 4}, optional
+        Order of the central difference.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Examples
+    --------
+    A forward tangential impulse at periapsis of e = 0.5: the body point is
+    ``(12 / 3^(1/2), 0, 12 / 3^(1/2))`` (:func:`metric_body_surface`); the second-order
+    difference is off by 1.4e-7 of it at dv = 1e-4 (κ dv² = 1.43e-7, κ = 14.3 there), the
+    fourth-order one by about 1e-12:
+
+    >>> exact = metric_body_surface(0.5, 2.0, 0.0, 0.0)
+    >>> second = metric_body_from_impulses(0.5, 2.0, 0.0, 0.0, 1e-4)
+    >>> fourth = metric_body_from_impulses(0.5, 2.0, 0.0, 0.0, 1e-4, order=4)
+    >>> float(((second[2] - exact[2]) / exact[2]).round(9)), bool(abs(fourth - exact).max() < 1e-11)
+    (1.4e-07, True)
+    >>> metric_body_from_impulses(0.5, 2.0, 0.0, 0.0, 0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: dv must lie in (0, inf]; got 0.0
+    """
+    from hodolib.numerics.differences import central_difference
+
+    e = _eccentricity(e)
+    ell = positive("ell", ell)
+    delta, psi = finite("delta", delta), finite("psi", psi)
+    dv = positive("dv", dv)
+    mu = positive("mu", mu)
+    if order not in (2, 4):
+        raise ValueError(f"order must be 2 or 4; got {order!r}")
+    point = configuration_space.orbit_point_from_elements(ell, e, 0.0)
+    frame = np.array([-1.0, -1.0, 1.0])
+
+    def change(s):
+        # s is the impulse in units of dv: a unit step of the stencil is dv itself
+        return (apply_impulse(point, delta, psi, s * dv, mu) - point) * frame
+
+    if order == 2:
+        return (change(1.0) - change(-1.0)) / (2.0 * dv[..., None])
+    return central_difference(change, 0.0, 1.0) / dv[..., None]
+
+
 def impulse_truncation_coefficient(e, ell, delta, mu=1.0):
     """Coefficient κ of the O(dv²) error of a central difference of the real orbit change.
 
@@ -478,6 +600,142 @@ def impulse_truncation_coefficient(e, ell, delta, mu=1.0):
     r, _ = position_from_delta(e, ell, delta)
     v2 = mu * (2.0 / r - 2.0 / ell)
     return (ell / mu + v2 * (ell / mu) ** 2 + 1.0 / v2)[()]
+
+
+# Sum of |weights| of the central stencils of the first derivative (per unit step).
+_STENCIL_WEIGHT = {2: 1.0, 4: 1.5}
+
+
+def impulse_difference_error(e, ell, delta, dv, *, order=2, mu=1.0):
+    """Error estimates of a central difference of the real orbit change, per unit local size.
+
+    For :func:`metric_body_from_impulses` (and any central difference in ``dv`` of the
+    orbit's point after real impulses at δ): the truncation, ``κ dv²`` for the second-order
+    difference and ``4 (κ dv²)²`` for the fourth-order one, with κ of
+    :func:`impulse_truncation_coefficient`; and the rounding, ten ulps of the major axis
+    amplified by ``ℓ / r`` (the cancellation in ``2/r - v²/μ`` of vis-viva), times the
+    stencil's sum of weights, divided by ``dv``. Both are in units of the size ``v ℓ² / μ``
+    of the body's ellipse at δ.
+
+    The fourth-order coefficient: the major axis ``ℓ(v) = 2μ / (v_e² - v²)`` is a
+    geometric series in ``dv`` about ``v``, ``f^(k) / (k! f') = s^(k-1)`` with ``s² = κ``;
+    the five-point stencil's error ``dv⁴ f^(5) / 30`` is then ``4 κ² dv⁴`` of ``f'``.
+
+    Parameters
+    ----------
+    e, ell, delta : array_like
+        Orbit and position.
+    dv : array_like
+        The step, > 0.
+    order : {2, 4}, optional
+    mu : array_like, optional
+
+    Returns
+    -------
+    truncation, rounding : ndarray
+
+    Examples
+    --------
+    At periapsis of e = 0.5 (κ = 14.3) with dv = 1e-3:
+
+    >>> trunc, rnd = impulse_difference_error(0.5, 2.0, 0.0, 1e-3, order=4)
+    >>> float(trunc.round(12)), bool(rnd < 1e-11)
+    (8.2e-10, True)
+    """
+    if order not in _STENCIL_WEIGHT:
+        raise ValueError(f"order must be 2 or 4; got {order!r}")
+    e = _eccentricity(e)
+    ell = positive("ell", ell)
+    delta = finite("delta", delta)
+    dv = positive("dv", dv)
+    mu = positive("mu", mu)
+    r, _ = _position(e, ell, delta)
+    v2 = mu * (2.0 / r - 2.0 / ell)
+    kappa = ell / mu + v2 * (ell / mu) ** 2 + 1.0 / v2
+    second = kappa * dv**2
+    truncation = second if order == 2 else 4.0 * second**2
+    size = np.sqrt(v2) * ell**2 / mu
+    eps = np.finfo(float).eps
+    rounding = 10.0 * eps * ell * (ell / r) * _STENCIL_WEIGHT[order] / dv / size
+    return truncation[()], rounding[()]
+
+
+def impulse_difference_step(e, ell, delta, truncation, *, order=2, mu=1.0):
+    """The step ``dv`` at which a central difference of the real orbit change has the given
+    truncation (per unit local size; see :func:`impulse_difference_error`).
+
+    Examples
+    --------
+    >>> dv = impulse_difference_step(0.5, 2.0, 0.0, 1e-12, order=4)
+    >>> float(impulse_difference_error(0.5, 2.0, 0.0, dv, order=4)[0])
+    1e-12
+    """
+    if order not in _STENCIL_WEIGHT:
+        raise ValueError(f"order must be 2 or 4; got {order!r}")
+    truncation = positive("truncation", truncation)
+    kappa = impulse_truncation_coefficient(e, ell, delta, mu)
+    second = truncation if order == 2 else np.sqrt(truncation / 4.0)
+    return np.sqrt(second / kappa)[()]
+
+
+def spatial_metric_body(p, e, inc, raan, argp, nu, azimuth, elevation, dv=1e-4, mu=1.0):
+    """The metric body of an orbit in space: the elements' change per unit impulse.
+
+    The non-coplanar problem (Culp 1966, III.c): an orbit is five elements
+    ``(a, e, i, Ω, ω)`` and an impulse three parameters, the true anomaly ν of its point and
+    its direction, at ``azimuth`` from the local horizontal's transverse direction toward the
+    radial and ``elevation`` out of the orbital plane. The real impulses ``±dv`` are added
+    to the state vector (:func:`hodolib.twobody.conics.elements_to_state`) and the elements
+    recomputed (:func:`hodolib.twobody.conics.state_to_elements`); their central
+    difference over ``2 dv`` is the body point, with a truncation ``O(dv²)``.
+
+    Parameters
+    ----------
+    p, e, inc, raan, argp : float
+        The orbit (semi-latus rectum, eccentricity, inclination, node, argument of
+        periapsis; radians). Inclined, so that the node and the periapsis are defined.
+    nu, azimuth, elevation : float
+        The impulse, radians.
+    dv, mu : float, optional
+
+    Returns
+    -------
+    ndarray, shape (5,)
+        ``d(a, e, i, Ω, ω) / dv``.
+
+    Examples
+    --------
+    A tangential impulse at periapsis (speed ``(μ/p)^(1/2) (1 + e)``) changes a by
+    ``2 a² v / μ`` (vis-viva) and leaves the plane alone:
+
+    >>> rate = spatial_metric_body(1.0, 0.1, 0.5, 0.3, 0.2, 0.0, 0.0, 0.0)
+    >>> a, v = 1 / 0.99, 1.1
+    >>> bool(np.isclose(rate[0], 2 * a**2 * v, rtol=1e-7)), bool(np.allclose(rate[2:4], 0.0))
+    (True, True)
+    """
+    dv = float(positive("dv", dv))
+    r, v = conics.elements_to_state(p, e, inc, raan, argp, nu, mu)
+    h = np.cross(r, v)
+    transverse = np.cross(h, r)
+    basis = np.stack(
+        [r / np.linalg.norm(r), transverse / np.linalg.norm(transverse), h / np.linalg.norm(h)]
+    )
+    direction = (
+        np.array(
+            [
+                np.cos(elevation) * np.sin(azimuth),
+                np.cos(elevation) * np.cos(azimuth),
+                np.sin(elevation),
+            ]
+        )
+        @ basis
+    )
+
+    def elements(kick):
+        x = conics.state_to_elements(r, v + kick * direction, mu)
+        return np.array([x.a, x.e, x.inc, x.raan, x.argp])
+
+    return (elements(dv) - elements(-dv)) / (2 * dv)
 
 
 class MetricBodyHull(NamedTuple):

@@ -29,7 +29,6 @@ from scipy.optimize import brentq
 from hodolib.busemann import metric_body
 from hodolib.busemann import necessary_condition as nc
 from hodolib.busemann import orbit_variation as ov
-from hodolib.twobody import conics
 from hodolib.twobody.validation import finite, in_range, positive
 
 __all__ = [
@@ -64,6 +63,11 @@ def _elliptic(name, e):
 
 def _direction(name, psi_star):
     return in_range(name, psi_star, -np.pi, np.pi)
+
+
+def _flight_path_angle(e, theta):
+    # γ of an ellipse, as hodolib.twobody.conics.flight_path_angle, for checked input
+    return np.arctan2(e * np.sin(theta), 1.0 + e * np.cos(theta))
 
 
 def minimum_escape_impulse(e, ell, *, length_unit=1.0):
@@ -101,7 +105,11 @@ def minimum_escape_impulse(e, ell, *, length_unit=1.0):
     """
     e = in_range("e", e, 0.0, 1.0, high_open=True)
     lam = positive("ell", ell) / positive("length_unit", length_unit)
-    return ((2.0 - np.sqrt(2.0 * (1.0 + e))) / np.sqrt(lam * (1.0 - e)))[()]
+    return _minimum_escape(e, lam)[()]
+
+
+def _minimum_escape(e, ell_over_length):
+    return (2.0 - np.sqrt(2.0 * (1.0 + e))) / np.sqrt(ell_over_length * (1.0 - e))
 
 
 def lip_margin(e, theta, psi_star):
@@ -116,8 +124,9 @@ def lip_margin(e, theta, psi_star):
 
     Parameters
     ----------
-    e : float
-        Eccentricity, in [0, 1).
+    e : array_like
+        Eccentricity, in [0, 1); broadcast with ``theta`` and ``psi_star``, so that the
+        samples of a whole arc, each on its own orbit, are tested at once.
     theta : array_like
         True anomaly, radians.
     psi_star : array_like
@@ -142,14 +151,18 @@ def lip_margin(e, theta, psi_star):
     >>> np.degrees(m).round(3), edge.tolist()
     (array([2.775, 2.775]), ['mantle', 'mantle'])
     """
-    e = float(in_range("e", e, 0.0, 1.0, high_open=True))
-    theta = _wrap(finite("theta", theta))
-    psi_star = _direction("psi_star", psi_star)
+    e = in_range("e", e, 0.0, 1.0, high_open=True)
+    return _lip_margin(e, finite("theta", theta), _direction("psi_star", psi_star))
+
+
+def _lip_margin(e, theta, psi_star):
+    """:func:`lip_margin` for checked input."""
+    theta = _wrap(theta)
     theta, psi_star = np.broadcast_arrays(theta, psi_star)
-    gamma = conics.flight_path_angle(e, theta)
+    gamma = _flight_path_angle(e, theta)
     upper = np.cos(psi_star - gamma) >= 0.0
     d = np.where(upper, psi_star, _wrap(psi_star + np.pi))
-    b = nc.necessary_condition_bounds(e, theta)
+    b = nc._bounds(e, theta)
     below, above = d - b.psi_star_mantle, b.psi_star_top - d
     # At θ < 0 the polar symmetry (ψ*, θ) -> (-ψ*, -θ) of eq. (31) swaps the order of
     # the edges: the smaller bound is the top edge there.
@@ -207,11 +220,17 @@ def bitangent_partner(e, theta, psi_star, edge):
     (-138.01, 171.97, 'mantle')
     """
     e = float(_elliptic("e", e))
-    theta = float(_wrap(finite("theta", theta)))
+    theta = float(finite("theta", theta))
     psi_star = float(_direction("psi_star", psi_star))
     if edge not in ("mantle", "top", "bottom"):
         raise ValueError(f"edge must be 'mantle', 'top' or 'bottom'; got {edge!r}")
-    gamma = float(conics.flight_path_angle(e, theta))
+    return _bitangent_partner(e, theta, psi_star, edge)
+
+
+def _bitangent_partner(e, theta, psi_star, edge):
+    """:func:`bitangent_partner` for checked input."""
+    theta = float(_wrap(theta))
+    gamma = float(_flight_path_angle(e, theta))
     upper = np.cos(psi_star - gamma) >= 0.0
     if (edge == "top" and not upper) or (edge == "bottom" and upper):
         raise ValueError(
@@ -220,16 +239,17 @@ def bitangent_partner(e, theta, psi_star, edge):
         )
     sign = -1.0 if theta < 0.0 else 1.0
     # Reduce to the upper body at 0 <= θ <= π, where lip_boundaries gives the partners.
-    delta = float(np.clip(metric_body.delta_from_true_anomaly(e, abs(theta)), 0.0, np.pi))
-    lip = nc.lip_boundaries(e, delta)
+    # δ = θ - 2γ (metric_body.delta_from_true_anomaly)
+    delta = float(np.clip(abs(theta) - 2.0 * _flight_path_angle(e, abs(theta)), 0.0, np.pi))
+    lip = nc._lip_boundaries(e, np.array([delta]), 32, 36)
     if edge == "mantle":
         d2, p2 = lip.mantle_partner_delta[0], lip.mantle_partner_psi[0]
     else:
         d2, p2 = lip.top_partner_delta[0], lip.top_partner_psi[0]
     if not np.isfinite(d2):
         raise ValueError(f"no bitangent ends at θ = {theta!r} on the orbit e = {e!r}")
-    _, theta2 = metric_body.position_from_delta(e, 1.0, d2)
-    psi2 = p2 + conics.flight_path_angle(e, theta2)  # (52)
+    _, theta2 = metric_body._position(e, 1.0, d2)
+    psi2 = p2 + _flight_path_angle(e, theta2)  # (52)
     theta2, psi2 = sign * _wrap(theta2), sign * _wrap(psi2)
     if not upper:
         psi2 = _wrap(psi2 + np.pi)
@@ -260,35 +280,39 @@ class ImpulseArc(NamedTuple):
 
 def _arc_states(e0, ell0, theta0, beta0, psi_star, u, method, step, length_unit):
     if method == "exact":
-        s = ov.impulse_exact(e0, ell0, theta0, psi_star, u, beta0=beta0, length_unit=length_unit)
+        s = ov._impulse_exact(e0, ell0, theta0, psi_star, u, beta0, length_unit, 1.0)
         theta = theta0 + np.unwrap(_wrap(s.theta - theta0))
         return s.e, s.ell, theta, theta0 + beta0 - theta
-    # Euler's method, one step at a time, so that every node of the arc is kept; the nodes
-    # end early where a step leaves the ellipses (Euler overshooting the parabola).
-    e, ell, theta = [e0], [ell0], [theta0]
-    for _ in range(u.size - 1):
-        try:
-            s = ov.integrate_impulse(
-                e[-1],
-                ell[-1],
-                theta[-1],
-                psi_star,
-                step,
-                method="euler",
-                step=step,
-                length_unit=length_unit,
-            )
-        except ValueError:
-            break
-        e.append(float(s.e))
-        ell.append(float(s.ell))
-        theta.append(float(s.theta))
-    e, ell, theta = np.array(e), np.array(ell), np.array(theta)
+    e, ell, theta = _euler_nodes(e0, ell0, theta0, psi_star, u.size - 1, step, length_unit)
     return e, ell, theta, theta0 + beta0 - theta
 
 
+def _euler_nodes(e0, ell0, theta0, psi_star, n, step, length_unit):
+    """Up to ``n`` single Euler steps of the rate equations, every node kept.
+
+    Each step is the one that :func:`hodolib.busemann.orbit_variation.integrate_impulse`
+    takes with ``method="euler"`` and Δu = ``step``; the nodes end before the first step it
+    would refuse: one leaving the admissible range, passing a circular orbit, or, Euler
+    overshooting the parabola, leaving the ellipses.
+    """
+    e, ell, theta = [e0], [ell0], [theta0]
+    for _ in range(n):
+        lam = ell[-1] / length_unit
+        low, high = ov._admissible(e[-1], lam, theta[-1], psi_star)
+        if not (low < step < high) or ov._circularizes(e[-1], lam, theta[-1], psi_star, step):
+            break
+        d_lam, d_theta, d_e = ov._rates(e[-1], lam, theta[-1], psi_star)
+        y = np.array([lam, e[-1], theta[-1]]) + step * np.array([lam * d_lam, d_e, d_theta])
+        if not (np.isfinite(y).all() and 0.0 < y[1] < 1.0 and y[0] > 0.0):
+            break
+        e.append(float(y[1]))
+        ell.append(float(y[0] * length_unit))
+        theta.append(float(y[2]))
+    return np.array(e), np.array(ell), np.array(theta)
+
+
 def _inside(e, theta, psi_star):
-    m, edge = lip_margin(float(e), theta, psi_star)
+    m, edge = _lip_margin(float(e), theta, psi_star)
     return float(m), str(edge)
 
 
@@ -365,11 +389,26 @@ def follow_impulse(
     length_unit = float(positive("length_unit", length_unit))
     step = float(positive("step", step))
     start = float(in_range("start", start, 0.0))
+    samples = _samples(samples)
+    _method(method)
+    return _follow_impulse(
+        e0, ell0, theta0, psi_star, beta0, length_unit, method, step, samples, start
+    )
+
+
+def _samples(samples):
     if int(samples) != samples or samples < 2:
         raise ValueError(f"samples must be an integer >= 2; got {samples!r}")
-    samples = int(samples)
+    return int(samples)
+
+
+def _method(method):
     if method not in ("exact", "euler"):
         raise ValueError(f"method must be 'exact' or 'euler'; got {method!r}")
+
+
+def _follow_impulse(e0, ell0, theta0, psi_star, beta0, length_unit, method, step, samples, start):
+    """:func:`follow_impulse` for checked input."""
     margin0, edge0 = _inside(e0, theta0, psi_star)
     if margin0 < -EDGE_TOLERANCE:
         raise ValueError(
@@ -377,28 +416,43 @@ def follow_impulse(
             f"of the orbit e = {e0:.4g} is not on the convex portion of the metric body (it "
             f"lies {np.degrees(-margin0):.3g}° outside its {edge0} edge): it cannot be optimal"
         )
-    _, high = ov.admissible_impulse(e0, ell0, theta0, psi_star, length_unit=length_unit)
+    _, high = ov._admissible(e0, ell0 / length_unit, theta0, psi_star)
     # Stop short of the parabola, where (40)-(43) and the metric body cease to exist.
     limit = float(high) * (1.0 - 1e-9)
 
-    def state(u):
-        e, ell, th, _ = _arc_states(
-            e0, ell0, theta0, beta0, psi_star, np.array([0.0, u]), "exact", step, length_unit
+    def states(u):
+        e, _, th, _ = _arc_states(
+            e0,
+            ell0,
+            theta0,
+            beta0,
+            psi_star,
+            np.concatenate([[0.0], u]),
+            "exact",
+            step,
+            length_unit,
         )
-        return e[-1], th[-1]
+        return e[1:], th[1:]
 
     def margin(u):
-        e, th = state(u)
-        m, _ = _inside(e, th, psi_star)
+        e, th = states(np.array([u]))
+        m, _ = _inside(e[0], th[0], psi_star)
         return max(m, -np.pi)
 
     if method == "exact":
+        # The scan for the first sample off the lip, all samples at once (each on its own
+        # orbit); then Brent's method between it and the sample before.
+        scan = np.arange(start + step, limit, _SCAN)
         u_lo, u_hi = start, None
-        for u in np.arange(start + step, limit, _SCAN):
-            if margin(u) < -EDGE_TOLERANCE:
-                u_hi = u
-                break
-            u_lo = u
+        if scan.size:
+            e_scan, th_scan = states(scan)
+            m_scan = np.maximum(_lip_margin(e_scan, th_scan, psi_star)[0], -np.pi)
+            out = np.flatnonzero(m_scan < -EDGE_TOLERANCE)
+            if out.size:
+                u_hi = float(scan[out[0]])
+                u_lo = float(scan[out[0] - 1]) if out[0] > 0 else start
+            else:
+                u_lo = float(scan[-1])
         if u_hi is None:
             end_u, end = limit, "escape"
         else:
@@ -406,8 +460,8 @@ def follow_impulse(
                 end_u = u_lo
             else:
                 end_u = brentq(margin, u_lo, u_hi, xtol=1e-10)
-            e, th = state(min(end_u + 1e-9, u_hi))
-            end = _inside(e, th, psi_star)[1] if np.isfinite(margin(u_hi)) else "no lip"
+            e, th = states(np.array([min(end_u + 1e-9, u_hi)]))
+            end = _inside(e[0], th[0], psi_star)[1] if np.isfinite(margin(u_hi)) else "no lip"
         u = np.linspace(0.0, end_u, samples)
         e, ell, theta, beta = _arc_states(
             e0, ell0, theta0, beta0, psi_star, u, "exact", step, length_unit
@@ -435,11 +489,14 @@ def follow_impulse(
 
     first = int(np.ceil(start / step))
     k_lo, k_hi = first, None
-    for k in list(range(first + 1, n_max + 1, stride)) + [n_max]:
-        if not on(k):
-            k_hi = k
-            break
-        k_lo = k
+    # the scan every stride nodes, all at once; then bisection between the first node off
+    # the lip and the scanned node before it
+    scan = np.array(list(range(first + 1, n_max + 1, stride)) + [n_max])
+    m_scan = _lip_margin(e[scan], theta[scan], psi_star)[0]
+    off = np.flatnonzero(~(m_scan >= -EDGE_TOLERANCE))
+    if off.size:
+        k_hi = int(scan[off[0]])
+        k_lo = int(scan[off[0] - 1]) if off[0] > 0 else first
     if k_hi is None:
         last, end = n_max, "escape"
     else:
@@ -473,7 +530,7 @@ class Maneuver(NamedTuple):
 
 def _overtaking(e0, ell0, theta0, beta0, psi_star, arc, spent, esc0, method, step, length_unit):
     """Culp's point c in the arc: where the generated cost meets the four-impulse one."""
-    gap = spent + arc.u - esc0 - minimum_escape_impulse(arc.e, arc.ell, length_unit=length_unit)
+    gap = spent + arc.u - esc0 - _minimum_escape(arc.e, arc.ell / length_unit)
     beyond = np.flatnonzero(gap > 0.0)
     if beyond.size == 0:
         return None
@@ -496,7 +553,7 @@ def _overtaking(e0, ell0, theta0, beta0, psi_star, arc, spent, esc0, method, ste
 
     def excess(u):
         e, ell, _, _ = at(u)
-        return spent + u - esc0 - minimum_escape_impulse(e[-1], ell[-1], length_unit=length_unit)
+        return spent + u - esc0 - _minimum_escape(e[-1], ell[-1] / length_unit)
 
     u = float(brentq(excess, arc.u[k - 1], arc.u[k], xtol=1e-12))
     e, ell, theta, beta = at(u)
@@ -557,27 +614,23 @@ def multiple_impulse_maneuver(
         raise ValueError(f"max_impulses must be an integer >= 1; got {max_impulses!r}")
     e0 = float(_elliptic("e0", e0))
     ell0 = float(positive("ell0", ell0))
-    esc0 = float(minimum_escape_impulse(e0, ell0, length_unit=length_unit))
+    theta0 = float(finite("theta0", theta0))
+    psi_star = float(_direction("psi_star", psi_star))
+    beta0 = float(finite("beta0", beta0))
+    length_unit = float(positive("length_unit", length_unit))
+    step = float(positive("step", step))
+    samples = _samples(samples)
+    _method(method)
+    esc0 = float(_minimum_escape(e0, ell0 / length_unit))
     arcs, corners, costs, fours = [], [], [], []
     overtaken = None
     spent = 0.0
     e, ell, theta, beta, psi, start = e0, ell0, theta0, beta0, psi_star, 0.0
     for n in range(int(max_impulses)):
-        arc = follow_impulse(
-            e,
-            ell,
-            theta,
-            psi,
-            beta0=beta,
-            length_unit=length_unit,
-            method=method,
-            step=step,
-            samples=samples,
-            start=start,
-        )
+        arc = _follow_impulse(e, ell, theta, psi, beta, length_unit, method, step, samples, start)
         arcs.append(arc)
         costs.append(spent + arc.u)
-        fours.append(esc0 + minimum_escape_impulse(arc.e, arc.ell, length_unit=length_unit))
+        fours.append(esc0 + _minimum_escape(arc.e, arc.ell / length_unit))
         if overtaken is None:
             u_c = _overtaking(e, ell, theta, beta, psi, arc, spent, esc0, method, step, length_unit)
             if u_c is not None:
@@ -585,7 +638,7 @@ def multiple_impulse_maneuver(
         e, ell, beta = float(arc.e[-1]), float(arc.ell[-1]), float(arc.beta[-1])
         corner = None
         if arc.end in ("mantle", "top", "bottom"):
-            corner = bitangent_partner(e, float(arc.theta[-1]), psi, arc.end)
+            corner = _bitangent_partner(e, float(arc.theta[-1]), psi, arc.end)
         corners.append(corner)
         spent += float(arc.u[-1])
         if corner is None or overtaken is not None:

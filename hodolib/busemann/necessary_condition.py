@@ -50,6 +50,7 @@ __all__ = [
     "satisfies_necessary_condition",
     "slice_trace",
     "slicing_bitangents",
+    "support_function",
     "support_gap",
     "tangent_plane_coordinates",
     "unit_body",
@@ -103,12 +104,15 @@ def unit_body(e, delta, psi):
     >>> rho.round(12) + 0.0, n.round(12) + 0.0
     (array([ 0. , -0.5,  0. ]), array([ 0., -1.,  0.]))
     """
-    e = _eccentricity(e)
-    delta = finite("delta", delta)
-    psi = finite("psi", psi)
+    return _unit_body(_eccentricity(e), finite("delta", delta), finite("psi", psi))
+
+
+def _unit_body(e, delta, psi):
+    """:func:`unit_body` for checked input."""
     dv = _unit_dv(e)
-    rho = metric_body.metric_body_surface(e, 1.0, delta, psi, dv=dv)
-    n = metric_body.metric_body_normal(e, 1.0, delta, psi, dv=dv)
+    rho = metric_body._surface(e, 1.0, delta, psi, dv, 1.0)
+    n = metric_body._normal(e, 1.0, delta, psi, dv, 1.0)
+    rho, n = np.broadcast_arrays(rho, n)
     size = np.linalg.norm(n, axis=-1, keepdims=True)
     with np.errstate(invalid="ignore", divide="ignore"):
         n = np.where(size > 1e-13, n / size, np.nan)
@@ -142,7 +146,12 @@ def tangent_plane_coordinates(e, delta, psi):
     >>> tangent_plane_coordinates(0.0, 0.0, np.pi / 2).round(12) + 0.0
     array([ 0., -2.,  0.])
     """
-    rho, n = unit_body(e, delta, psi)
+    return _tangent_plane(_eccentricity(e), finite("delta", delta), finite("psi", psi))
+
+
+def _tangent_plane(e, delta, psi):
+    """:func:`tangent_plane_coordinates` for checked input."""
+    rho, n = _unit_body(e, delta, psi)
     with np.errstate(invalid="ignore", divide="ignore"):
         return n / np.sum(n * rho, axis=-1, keepdims=True)
 
@@ -212,8 +221,8 @@ def bottom_parameters(delta, psi):
 def _ellipse_axes(e, delta):
     dv = _unit_dv(e)
     return (
-        metric_body.metric_body_surface(e, 1.0, delta, 0.0, dv=dv),
-        metric_body.metric_body_surface(e, 1.0, delta, 0.5 * np.pi, dv=dv),
+        metric_body._surface(e, 1.0, delta, 0.0, dv, 1.0),
+        metric_body._surface(e, 1.0, delta, 0.5 * np.pi, dv, 1.0),
     )
 
 
@@ -224,7 +233,7 @@ def _ellipse_support(e, n, delta):
     return np.hypot(na, nb), np.arctan2(nb, na)
 
 
-@functools.lru_cache(maxsize=64)
+@functools.lru_cache(maxsize=4096)
 def _search_grid(e):
     """δ' samples equally spaced in true anomaly, with the ellipse axes A, B there.
 
@@ -240,19 +249,35 @@ def _search_grid(e):
     return grid, spacing, a, b
 
 
+def _search_grids(e):
+    """:func:`_search_grid` for every entry of ``e``, stacked: shapes ``e.shape + (360, ...)``."""
+    if np.ndim(e) == 0:
+        return _search_grid(float(e))
+    flat = [_search_grid(float(v)) for v in np.ravel(e)]
+    return tuple(
+        np.stack([g[k] for g in flat]).reshape(np.shape(e) + flat[0][k].shape) for k in range(4)
+    )
+
+
 def _support(e, n):
     """Support function h(n) of the unit body, its maximising δ' and ψ'.
 
-    The three largest local maxima of the δ' search are refined by parabolas on shrinking
-    stencils, to the rounding level of h.
+    ``e`` is a float or an array that broadcasts with ``n.shape[:-1]``. The three largest
+    local maxima of the δ' search are refined by parabolas on shrinking stencils, to the
+    rounding level of h.
     """
-    grid, spacing, a, b = _search_grid(e)
-    values = np.hypot(n @ a.T, n @ b.T)
+    grid, spacing, a, b = _search_grids(e)
+    if np.ndim(e) == 0:
+        values = np.hypot(n @ a.T, n @ b.T)
+    else:
+        values = np.hypot(np.einsum("...k,...jk->...j", n, a), np.einsum("...k,...jk->...j", n, b))
+        grid, spacing = (np.broadcast_to(g, values.shape) for g in (grid, spacing))
+        e = np.asarray(e)[..., None]  # against the three candidates of each normal
     peak = (values >= np.roll(values, 1, axis=-1)) & (values >= np.roll(values, -1, axis=-1))
     ranked = np.where(peak, values, -np.inf)
     top = np.argpartition(ranked, -3, axis=-1)[..., -3:]
-    x = grid[top]
-    h = spacing[top]
+    x = np.take_along_axis(grid, top, axis=-1) if grid.ndim > 1 else grid[top]
+    h = np.take_along_axis(spacing, top, axis=-1) if spacing.ndim > 1 else spacing[top]
     alive = np.isfinite(np.take_along_axis(ranked, top, axis=-1))
     nn = n[..., None, :]
     for _ in range(5):
@@ -269,6 +294,45 @@ def _support(e, n):
     return take(f), np.mod(take(x), 2.0 * np.pi), take(psi)
 
 
+def support_function(e, n):
+    """The support function ``h(n) = max n · ρ`` of the body of size ``R (1 - e²)^(1/2) = 1``.
+
+    The plane ``n · x = h(n)`` touches the body and has it all on one side: a point ``x``
+    with ``n · x < h(n)`` for some ``n`` may lie inside the improved body, and ``h(n) - n · x``
+    (for unit ``n``) bounds its depth below the surface from above. The maximum over ψ' is
+    exact (an ellipse); over δ' it is a search uniform in true anomaly refined at its three
+    largest local maxima to rounding level (as for :func:`support_gap`).
+
+    Parameters
+    ----------
+    e : float
+        Eccentricity, in [0, 1).
+    n : array_like, shape (..., 3)
+        Directions (unit vectors for a depth in units of the body).
+
+    Returns
+    -------
+    h : ndarray
+    delta, psi : ndarray
+        Where the maximum is attained.
+
+    Examples
+    --------
+    Straight up, the body of a circular orbit reaches z = 1 (the rims of its can: the
+    forward tangential impulses, at every δ):
+
+    >>> h, _, psi = support_function(0.0, [0.0, 0.0, 1.0])
+    >>> round(float(h), 12), round(float(psi), 12) + 0.0
+    (1.0, 0.0)
+    """
+    e = float(_eccentricity(e))
+    n = finite("n", n)
+    if n.ndim == 0 or n.shape[-1] != 3:
+        raise ValueError(f"n must have shape (..., 3); got shape {n.shape}")
+    h, d, p = _support(e, n)
+    return h[()], d[()], p[()]
+
+
 def support_gap(e, delta, psi):
     """Depth of the tangent plane at ρ(ψ, δ) below the body's support plane.
 
@@ -281,8 +345,8 @@ def support_gap(e, delta, psi):
 
     Parameters
     ----------
-    e : float
-        Eccentricity, in [0, 1).
+    e : array_like
+        Eccentricity, in [0, 1) (broadcast with δ and ψ).
     delta, psi : array_like
         Position δ and direction ψ, radians.
 
@@ -303,9 +367,22 @@ def support_gap(e, delta, psi):
     >>> bool(gap[0] > 1.0), bool(abs(gap[1]) < 1e-12)
     (True, True)
     """
-    e = float(_eccentricity(e))
-    delta, psi = np.broadcast_arrays(finite("delta", delta), finite("psi", psi))
-    rho, n = unit_body(e, delta, psi)
+    e = _eccentricity(e)
+    delta, psi = finite("delta", delta), finite("psi", psi)
+    return _support_gap(e[()] if e.ndim == 0 else e, delta, psi)
+
+
+def _support_gap(e, delta, psi):
+    """:func:`support_gap` for checked input.
+
+    ``e`` is a float or an array that broadcasts with ``delta`` and ``psi``; keep its
+    shape small (one entry per row of a scan): every entry gets its own search grid.
+    """
+    delta, psi = np.broadcast_arrays(delta, psi)
+    if np.ndim(e):
+        shape = np.broadcast_shapes(np.shape(e), delta.shape)
+        delta, psi = np.broadcast_to(delta, shape), np.broadcast_to(psi, shape)
+    rho, n = _unit_body(e, delta, psi)
     bad = ~np.isfinite(n).all(axis=-1)
     n = np.where(bad[..., None], 0.0, n)
     h, dmax, pmax = _support(e, n)
@@ -337,12 +414,14 @@ class LipBoundaries(NamedTuple):
 
 
 def _off_lip(e, delta, psi):
-    gap, d, p = support_gap(e, delta, psi)
+    gap, d, p = _support_gap(e, delta, psi)
     return gap > GAP_TOLERANCE, d, p
 
 
 def _lip_scan(e, delta, psi):
-    off, _, _ = _off_lip(e, np.broadcast_to(delta[:, None], psi.shape), psi)
+    # e and delta per row, psi (rows, n_scan)
+    ee = e if np.ndim(e) == 0 else e[:, None]
+    off, _, _ = _off_lip(ee, np.broadcast_to(delta[:, None], psi.shape), psi)
     return ~off
 
 
@@ -357,8 +436,8 @@ def lip_boundaries(e, delta, *, n_scan=32, iterations=36):
 
     Parameters
     ----------
-    e : float
-        Eccentricity, in [0, 1).
+    e : array_like
+        Eccentricity, in [0, 1), one or one per position.
     delta : array_like
         Positions δ in [0, π], radians (the other half follows from eq. (31)).
     n_scan, iterations : int, optional
@@ -389,28 +468,43 @@ def lip_boundaries(e, delta, *, n_scan=32, iterations=36):
     ...
     ValueError: e must lie in [0, 1); got 1.2
     """
-    e = float(_eccentricity(e))
+    e = _eccentricity(e)
     delta = np.atleast_1d(in_range("delta", delta, 0.0, np.pi)).astype(float)
-    gamma = np.arctan2(e * np.sin(delta), 1.0 - e * np.cos(delta))
+    if e.ndim:
+        e, delta = (np.atleast_1d(x) for x in np.broadcast_arrays(e, delta))
+    return _lip_boundaries(e[()], delta, int(n_scan), int(iterations))
+
+
+def _lip_boundaries(e, delta, n_scan, iterations):
+    """:func:`lip_boundaries` for checked input: ``e`` a float or one per entry of ``delta``."""
+    rows_e = np.broadcast_to(e, delta.shape)
+    gamma = np.arctan2(rows_e * np.sin(delta), 1.0 - rows_e * np.cos(delta))
     regular = gamma > 1e-9
     out = [np.zeros_like(delta) for _ in range(4)]
     partners = [np.full_like(delta, np.nan) for _ in range(4)]
     if regular.any():
         d, g = delta[regular], gamma[regular]
+        # one eccentricity stays a float (one search grid for all rows)
+        er = float(e) if np.ndim(e) == 0 else rows_e[regular]
+        pick = (lambda mask: er) if np.ndim(er) == 0 else (lambda mask: er[mask])  # noqa: E731
         psi = g[:, None] * np.linspace(-1.5, 0.5, n_scan)[None, :]
-        on = _lip_scan(e, d, psi)
+        on = _lip_scan(er, d, psi)
         for _ in range(12):
             # A lip narrower than the scan step: zoom in around the smallest gap.
             missed = ~on.any(axis=1)
             if not missed.any():
                 break
-            gap, _, _ = support_gap(
-                e, np.broadcast_to(d[missed, None], psi[missed].shape), psi[missed]
+            shape = psi[missed].shape
+            em = pick(missed)
+            gap, _, _ = _support_gap(
+                em if np.ndim(em) == 0 else em[:, None],
+                np.broadcast_to(d[missed, None], shape),
+                psi[missed],
             )
             centre = psi[missed][np.arange(missed.sum()), np.argmin(gap, axis=1)]
             half = 2.0 * (psi[missed, 1] - psi[missed, 0])
             psi[missed] = centre[:, None] + half[:, None] * np.linspace(-1.0, 1.0, n_scan)
-            on[missed] = _lip_scan(e, d[missed], psi[missed])
+            on[missed] = _lip_scan(pick(missed), d[missed], psi[missed])
         count = on.sum(axis=1)
         # No lip at all: twelve zooms, each by 16 around the smallest gap, found no direction
         # on the convex portion (the lip of a very eccentric orbit breaks up).
@@ -423,13 +517,18 @@ def lip_boundaries(e, delta, *, n_scan=32, iterations=36):
             or (first == 0)[present].any()
             or (last == n_scan - 1)[present].any()
         ):
-            raise RuntimeError(f"the lip of e = {e} is not a single interval of the scan")
+            bad = present & ((last - first + 1 != count) | (first == 0) | (last == n_scan - 1))
+            raise RuntimeError(
+                f"the lip of e = {float(np.broadcast_to(er, d.shape)[bad][0])} is not a single "
+                "interval of the scan"
+            )
         rows = np.arange(d.size)
         lo_out, lo_in = psi[rows, first - 1], psi[rows, first]
         hi_in, hi_out = psi[rows, last], psi[rows, last + 1 - (last == n_scan - 1)]
+        both = er if np.ndim(er) == 0 else np.concatenate([er, er])
         for _ in range(iterations):
             mid_lo, mid_hi = 0.5 * (lo_out + lo_in), 0.5 * (hi_in + hi_out)
-            o, _, _ = _off_lip(e, np.concatenate([d, d]), np.concatenate([mid_lo, mid_hi]))
+            o, _, _ = _off_lip(both, np.concatenate([d, d]), np.concatenate([mid_lo, mid_hi]))
             lo_out, lo_in = (
                 np.where(o[: d.size], mid_lo, lo_out),
                 np.where(o[: d.size], lo_in, mid_lo),
@@ -438,8 +537,8 @@ def lip_boundaries(e, delta, *, n_scan=32, iterations=36):
                 np.where(o[d.size :], mid_hi, hi_out),
                 np.where(o[d.size :], hi_in, mid_hi),
             )
-        _, dm, pm = _off_lip(e, d, lo_out)
-        _, dt, pt = _off_lip(e, d, hi_out)
+        _, dm, pm = _off_lip(er, d, lo_out)
+        _, dt, pt = _off_lip(er, d, hi_out)
         found = [0.5 * (hi_in + hi_out), 0.5 * (lo_in + lo_out), dt, pt, dm, pm]
         found = [np.where(absent, np.nan, x) for x in found]
         out[0][regular], out[1][regular] = found[0], found[1]
@@ -494,31 +593,63 @@ def necessary_condition_bounds(e, theta):
     ...
     ValueError: e must lie in [0, 1); got -0.1
     """
-    e = _eccentricity(e)
-    theta = finite("theta", theta)
+    return _bounds(_eccentricity(e), finite("theta", theta))
+
+
+def _bounds(e, theta):
+    """:func:`necessary_condition_bounds` for checked input."""
     e, theta = np.broadcast_arrays(e, theta)
+    if e.size == 0:
+        return NecessaryConditionBounds(*(np.empty(e.shape) for _ in range(4)))
     wrapped = np.angle(np.exp(1j * theta))
     sign = np.where(wrapped < 0.0, -1.0, 1.0)
     upper = np.abs(wrapped)
-    result = [np.empty(e.shape) for _ in range(4)]
-    for value in np.unique(e):
-        at = e == value
-        th = upper[at]
-        delta = np.clip(metric_body.delta_from_true_anomaly(value, th), 0.0, np.pi)
-        gamma = conics.flight_path_angle(value, th)
-        lip = lip_boundaries(value, delta)
-        result[0][at] = lip.psi_mantle + gamma
-        result[1][at] = lip.psi_top + gamma
-        result[2][at] = _true_anomaly(value, lip.top_partner_delta)
-        result[3][at] = _true_anomaly(value, -lip.mantle_partner_delta)
+    # One lip computation for each distinct (e, |θ|): the rows of lip_boundaries are
+    # independent of each other.
+    pairs, inverse = np.unique(
+        np.stack([e.ravel(), upper.ravel()], axis=-1), axis=0, return_inverse=True
+    )
+    inverse = inverse.ravel()
+    ee, th = pairs[:, 0], pairs[:, 1]
+    gamma = conics.flight_path_angle(ee, th)
+    delta = np.clip(th - 2.0 * gamma, 0.0, np.pi)  # δ = θ - 2γ
+    lip = _grouped_lips(ee, delta)
+    result = [
+        lip.psi_mantle + gamma,
+        lip.psi_top + gamma,
+        _true_anomaly(ee, lip.top_partner_delta),
+        _true_anomaly(ee, -lip.mantle_partner_delta),
+    ]
+    result = [r[inverse].reshape(e.shape) for r in result]
     lo = np.where(sign > 0, result[0], -result[1])
     hi = np.where(sign > 0, result[1], -result[0])
     return NecessaryConditionBounds(lo[()], hi[()], (sign * result[2])[()], (sign * result[3])[()])
 
 
+def _grouped_lips(e, delta):
+    """:func:`_lip_boundaries` of rows with their own eccentricities.
+
+    An eccentricity shared by many rows is one call with one search grid; the rows of
+    eccentricities of their own (the samples of an arc) go together, a grid each.
+    """
+    values, inverse, counts = np.unique(e, return_inverse=True, return_counts=True)
+    inverse = inverse.ravel()
+    shared = counts[inverse] > 8
+    fields = [np.empty(delta.shape) for _ in LipBoundaries._fields]
+    groups = [(float(v), inverse == k) for k, v in enumerate(values) if counts[k] > 8]
+    if (~shared).any():
+        rest = e[~shared]
+        groups.append((float(rest[0]) if np.all(rest == rest[0]) else rest, ~shared))
+    for value, rows in groups:
+        lip = _lip_boundaries(value, delta[rows], 32, 36)
+        for field, part in zip(fields, lip, strict=True):
+            field[rows] = part
+    return LipBoundaries(*fields)
+
+
 def _true_anomaly(e, delta):
     finite_delta = np.where(np.isfinite(delta), delta, 0.0)
-    theta = metric_body.position_from_delta(e, 1.0, np.mod(finite_delta, 2.0 * np.pi))[1]
+    theta = metric_body._position(e, 1.0, np.mod(finite_delta, 2.0 * np.pi))[1]
     return np.where(np.isfinite(delta), np.mod(theta, 2.0 * np.pi), np.nan)
 
 
@@ -558,7 +689,7 @@ def satisfies_necessary_condition(e, theta, psi_star):
     ValueError: psi_star must lie in [-3.14159, 3.14159]; got 4.0
     """
     psi_star = in_range("psi_star", psi_star, -np.pi, np.pi)
-    bounds = necessary_condition_bounds(e, theta)
+    bounds = _bounds(_eccentricity(e), finite("theta", theta))
     reversed_ = np.angle(np.exp(1j * (psi_star + np.pi)))
     # The slack absorbs the rounding of ψ* ± π (the reversed tangential impulse ±π at an
     # apse, where both bounds are exactly 0).
@@ -572,7 +703,7 @@ def satisfies_necessary_condition(e, theta, psi_star):
 
 
 def _c2_residual(e, delta, psi, level):
-    return tangent_plane_coordinates(e, delta, psi)[..., 1] - level
+    return _tangent_plane(e, delta, psi)[..., 1] - level
 
 
 def slice_trace(e, c2, delta, *, n_psi=721, iterations=60):
@@ -687,8 +818,8 @@ def _refine(e, level, sign, x, iterations=8):
     """Newton on (δ1, ψ1, δ2, ψ2): both on the slice, c1 and c3 equal up to ``sign``."""
 
     def residual(z):
-        c1 = tangent_plane_coordinates(e, z[:, 0], z[:, 1])
-        c2 = tangent_plane_coordinates(e, z[:, 2], z[:, 3])
+        c1 = _tangent_plane(e, z[:, 0], z[:, 1])
+        c2 = _tangent_plane(e, z[:, 2], z[:, 3])
         return np.stack(
             [
                 c1[:, 1] - level,

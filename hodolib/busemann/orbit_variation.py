@@ -356,7 +356,16 @@ def impulse_exact(e0, ell0, theta0, psi_star, delta_u, *, beta0=0.0, length_unit
     e0, ell0, theta0, psi_star, delta_u, beta0, length_unit = _checked_impulse(
         e0, ell0, theta0, psi_star, delta_u, beta0, length_unit
     )
-    mu = positive("mu", mu)
+    return _impulse_exact(
+        e0, ell0, theta0, psi_star, delta_u, beta0, length_unit, positive("mu", mu)
+    )
+
+
+def _impulse_exact(e0, ell0, theta0, psi_star, delta_u, beta0, length_unit, mu):
+    """:func:`impulse_exact` for checked input (a ``delta_u`` inside the admissible range)."""
+    e0, ell0, theta0, psi_star, delta_u, beta0, length_unit = np.broadcast_arrays(
+        e0, ell0, theta0, psi_star, delta_u, beta0, length_unit
+    )
     zero = np.zeros_like(e0)
     r, v = conics.elements_to_state(0.5 * ell0 * (1.0 - e0 * e0), e0, zero, zero, beta0, theta0, mu)
     r, v = r[..., :2], v[..., :2]

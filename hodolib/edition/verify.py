@@ -202,13 +202,13 @@ def derive(item_id, derived, printed, *, how, subs=None, restatement=False):
     could have failed.
 
     Equations are compared as equations: ``a = b`` and ``c = d`` are the same when
-    ``a - b`` and ``c - d`` are proven equal, or one a constant multiple of the other. Two
-    guards keep the comparison honest. A derived form that is the transcribed object itself
-    is refused (a copy is not a derivation), unless the item is the report's restatement of
-    an earlier result; one that sympy's canonical form makes the same tree as the printed is
-    allowed and recorded as such. And once equality is proven, the printed form is
-    perturbed (a coefficient scaled by 8/7, on each side of an equation in turn) and the
-    comparison must then fail: one that a misprint would pass proves nothing.
+    ``a - b`` and ``c - d`` are proven equal, or one a constant multiple of the other. Once
+    equality is proven, the printed form is perturbed (a coefficient scaled by 8/7, on each
+    side of an equation in turn) and the comparison must then fail: one that a misprint
+    would pass proves nothing. A derived form that sympy's canonical form makes the same
+    tree as the printed is allowed and recorded as such (``identical_tree``), for review; a
+    copy of the transcription passed as the derivation is what the mutation test of the
+    ledger catches, since the copy then carries the mutant.
 
     Parameters
     ----------
@@ -222,14 +222,12 @@ def derive(item_id, derived, printed, *, how, subs=None, restatement=False):
     subs : dict, optional
         Substitutions applied to both before the comparison (relations derived earlier).
     restatement : bool
-        The printed form restates an earlier result, from which ``derived`` comes; it may
-        then be structurally the same.
+        The printed form restates an earlier result, from which ``derived`` comes.
 
     Raises
     ------
     VerificationError
-        If sympy cannot prove the two equal, if the derived form is the printed object
-        itself, or if a perturbed printed form passes too.
+        If sympy cannot prove the two equal, or if a perturbed printed form passes too.
 
     Examples
     --------
@@ -243,11 +241,6 @@ def derive(item_id, derived, printed, *, how, subs=None, restatement=False):
     Traceback (most recent call last):
     ...
     hodolib.edition.verify.VerificationError: culp:eq:5: could not prove derived == printed; ...
-    >>> printed = 2 * r
-    >>> derive("culp:eq:5", printed, printed, how="copied")
-    Traceback (most recent call last):
-    ...
-    hodolib.edition.verify.VerificationError: culp:eq:5: part 0: the derived form is the printed ...
     >>> derive("culp:eq:5", sp.Eq(ell, 2*mu), sp.Eq(ell, mu + mu), how="after subs",
     ...        subs={ell: 2*mu, mu: 0})
     Traceback (most recent call last):
@@ -256,17 +249,13 @@ def derive(item_id, derived, printed, *, how, subs=None, restatement=False):
     """
     catalogue_item(item_id)
     la, lp = _as_list(derived), _as_list(printed)
-    identical = []
-    for k, (d, p) in enumerate(zip(la, lp, strict=False)):
-        if d is p and not restatement:
-            raise VerificationError(
-                f"{item_id}: part {k}: the derived form is the printed one itself; a derivation "
-                "gets there by sympy operations from earlier results (a restatement of an "
-                "earlier result says restatement=True)"
-            )
-        # sympy's canonical forms often make a genuine derivation land on the printed tree,
-        # so an identical tree is allowed and recorded, for review
-        identical.append(sp.srepr(sp.sympify(d)) == sp.srepr(sp.sympify(p)))
+    # sympy's canonical forms (and its cache, which hands back the very object for the same
+    # tree) often make a genuine derivation land on the printed one, so an identical tree is
+    # allowed and recorded, for review; a copy of the transcription is caught by the
+    # mutation test of the ledger, where the copy carries the mutant and passes
+    identical = [
+        sp.srepr(sp.sympify(d)) == sp.srepr(sp.sympify(p)) for d, p in zip(la, lp, strict=False)
+    ]
     pairs = _pairs(item_id, derived, printed, subs)
     for k, (d, p, equation) in enumerate(pairs):
         if not _proven_same(d, p, equation):

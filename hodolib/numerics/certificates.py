@@ -165,6 +165,7 @@ def attainable_residual(jacobian, x):
             f"jacobian must have shape (..., {x.shape[-1]}, {x.shape[-1]}); got {jacobian.shape}"
         )
     sv = np.linalg.svd(jacobian, compute_uv=False)
-    with np.errstate(divide="ignore"):
-        cond = np.where(sv[..., -1] > 0.0, sv[..., 0] / sv[..., -1], np.inf)
-    return (_EPS * cond * sv[..., 0] * np.linalg.norm(x, axis=-1))[()]
+    singular = sv[..., -1] == 0.0
+    cond = sv[..., 0] / np.where(singular, 1.0, sv[..., -1])
+    residual = np.where(singular, np.inf, _EPS * cond * sv[..., 0])
+    return (residual * np.linalg.norm(x, axis=-1))[()]

@@ -195,9 +195,9 @@ class Bitangent(NamedTuple):
     delta: np.ndarray
     #: Impulse directions ψ1, ψ2 of the two ends, radians.
     psi: np.ndarray
-    #: Weight λ of the first end: ``s p = λ q1 + (1 - λ) q2``.
+    #: Weight λ of the first end -- ``s p = λ q1 + (1 - λ) q2``.
     lam: float
-    #: The scale s: the split reaches ``p`` for the characteristic velocity ``dv / s``.
+    #: The scale s -- the split reaches ``p`` for the characteristic velocity ``dv / s``.
     s: float
     #: The scale at which the ray leaves the sampled hull (``s >= s_hull``).
     s_hull: float
@@ -296,20 +296,20 @@ class BitangentCertificate(NamedTuple):
     (``floor``), or the sampling error of the sampled hull.
     """
 
-    #: Cosines between the chord and the closed-form normals at both ends (0: tangent).
+    #: Cosines between the chord and the closed-form normals at both ends (0 when tangent).
     tangency: np.ndarray
     #: ``|s p - λ q1 - (1 - λ) q2| / R``.
     point_residual: float
-    #: The attainable residual of the polished solution: the bound of both above.
+    #: The attainable residual of the polished solution -- the bound of both above.
     floor: float
-    #: Support gaps of the ends' tangent planes (units of R; 0: the end is on the hull).
+    #: Support gaps of the ends' tangent planes (units of R; 0 when the end is on the hull).
     support_gap: np.ndarray
-    #: Their bound: ``floor`` times the chord (the gap of an end is ``n · (q_other - q)``
+    #: Their bound -- ``floor`` times the chord (the gap of an end is ``n · (q_other - q)``
     #: for an exact bitangent) plus the support search's rounding.
     support_bound: float
-    #: ``s - s_hull`` (>= 0: the sampled hull lies inside the true one).
+    #: ``s - s_hull`` (>= 0 -- the sampled hull lies inside the true one).
     hull_gap: float
-    #: Its bound from the sampling: the true ends lie at most ``M h²`` outside the hull of
+    #: Its bound from the sampling -- the true ends lie at most ``M h²`` outside the hull of
     #: samples ``h`` apart (``M`` the body's second derivative at the ends), so
     #: ``s - s_hull <= M h² / (n̂ · p)`` over the exit facet's normal ``n̂``.
     hull_bound: float

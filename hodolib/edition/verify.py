@@ -40,9 +40,9 @@ RECORD_MIME = "application/vnd.hodolib.record+json"
 #: Records made in this process, in order (the notebook outputs are the durable copy).
 RECORDS = []
 
-#: Where an erratum comes from (the book's errata rule): "misprint or OCR" when the evidence
-#: cannot decide between the typesetting and the scan, "author" when the error carries into
-#: later results of the report.
+#: The origins of an erratum, by the book's errata rule. "misprint or OCR" when the
+#: evidence cannot decide between the typesetting and the scan, "author" when the error
+#: carries into later results of the report.
 ORIGINS = ("misprint or OCR", "author")
 
 #: The kinds of reference a check compares with. All but the last are independent of the
@@ -58,8 +58,8 @@ REFERENCE_KINDS = (
     "same formula",
 )
 
-#: What an erratum does: a result of the report changes, a symbol or sign slips without
-#: changing any result the report goes on to use, or a claim of the prose is false.
+#: The effects of an erratum. A result of the report changes, a symbol or sign slips
+#: without changing any result the report goes on to use, or a claim of the prose is false.
 EFFECTS = ("changed result", "notation slip", "false claim")
 
 

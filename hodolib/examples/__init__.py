@@ -11,7 +11,8 @@ kind of example:
 - :mod:`hodolib.examples.eades_table` -- the 15 cases of Table III.1, one parametrised case;
 - :mod:`hodolib.examples.eades_thrust` -- the six cases of V.5.
 
-Every example is registered under its catalogue id (:data:`EXAMPLES`) and returns a
+Every example is registered under its catalogue id
+(:data:`hodolib.examples.registry.EXAMPLES`) and returns a
 dictionary of one form (:func:`hodolib.examples.registry.comparison`):
 
 ``id``, ``description``, ``line``

@@ -75,13 +75,13 @@ SAMPLE_MANEUVER_PRINTED = {
     "delta_beta_12c": Printed(87.5, 1, "74", 943),
 }
 
-#: Values Culp read off his Figures 17, 19 and 20 by eye: they carry a reading error on top
+#: Values Culp read off his Figures 17, 19 and 20 by eye -- they carry a reading error on top
 #: of the printed rounding, one degree (a curve read between grid lines, interpolated
 #: between two panels of Figure 17 for e = .523).
 READ_OFF_FIGURES = ("theta_2b", "psi_2", "theta_3d", "psi_3")
 FIGURE_READING = 1.0
 
-#: Printed values that Culp formed from other printed (rounded) values: the rotation during
+#: Printed values that Culp formed from other printed (rounded) values -- the rotation during
 #: the second impulse as the difference of the printed positions, θ* = θ + β being fixed
 #: (-138 - (-173) = 35, -138 - (-155.5) = 17.5), and the totals as sums (70 + 35 = 105,
 #: 70 + 17.5 = 87.5, .437 + .134 = .571). Each carries the rounding of its ingredients.
@@ -92,17 +92,17 @@ FORMED_FROM = {
     "delta_u_ac": ("delta_u_1", "delta_u_2c"),
 }
 
-#: The printed numbers from which Culp computed the orbit at d: the second impulse starts
+#: The printed numbers from which Culp computed the orbit at d -- the second impulse starts
 #: on orbit b (57) at the corner (60), (61) he read off his figures ("the second impulse is
 #: started with the position and direction given by equations (60) and (61)") and runs
 #: for (62).
 ORBIT_D_INPUTS = ("e_b", "ell_b", "theta_2b", "psi_2", "delta_u_2d")
 _ORBIT_D = ("e_d", "ell_d", "theta_2d")
 
-#: Culp's inputs, eqs. (54)-(55): orbit a and the first impulse; L = ℓa.
+#: Culp's inputs, eqs. (54)-(55) -- orbit a and the first impulse; L = ℓa.
 SAMPLE_MANEUVER_INPUT = {"e": 0.6, "ell": 1.0, "theta_deg": 150.0, "psi_star_deg": 10.0}
 
-#: The examples of III.b: catalogue id to (seed line, description, printed keys).
+#: The examples of III.b -- catalogue id to (seed line, description, printed keys).
 SAMPLE_MANEUVER_PARTS = {
     "culp:example:sample-maneuver": (
         815,

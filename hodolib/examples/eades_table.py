@@ -50,7 +50,7 @@ __all__ = [
 #: Gravitational parameter of the Earth, km^3/s^2.
 MU_EARTH = 398600.4418
 
-#: Column names, in the order of the printed table: eccentricity, x_0 (m), y_0 (m),
+#: Column names, in the order of the printed table -- eccentricity, x_0 (m), y_0 (m),
 #: delta x dot_0* (m/s), error (%), delta y dot_0* (m/s), error (%), t* (s), transfer arc
 #: (deg), r_r0 (km).
 COLUMNS = (
@@ -66,7 +66,7 @@ COLUMNS = (
     "r_r0_km",
 )
 
-#: Table III.1 as printed (seed ``002_5286e9ca87a33dde.txt``): the line of each row, then
+#: Table III.1 as printed (seed ``002_5286e9ca87a33dde.txt``) -- the line of each row, then
 #: its entries as typed from it, in the order of :data:`COLUMNS` (``a b/c`` a mixed
 #: fraction, ``e`` a power of ten printed as "x 10^"); the arc is printed in degrees and
 #: radians, the degrees kept.
@@ -88,7 +88,7 @@ _TABLE_TEXT = """
 1321 | 0.2 | 223806.86 | 110414.33 | -39.014 | 3.2 | 1.219 | .13 | 171 | 11 | 249.45
 """
 
-#: The rows: ``(seed line, entry texts...)``, parsed from :data:`_TABLE_TEXT`.
+#: The rows -- ``(seed line, entry texts...)``, parsed from the table as printed.
 PRINTED_ROWS = tuple(
     (int(cells[0]), *cells[1:])
     for cells in ([c.strip() for c in line.split("|")] for line in _TABLE_TEXT.strip().splitlines())

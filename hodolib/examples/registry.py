@@ -40,6 +40,7 @@ class Example(NamedTuple):
 
 #: The registry, catalogue id to :class:`Example`, filled as the modules of the package
 #: are imported.
+#: The registered examples, by catalogue id.
 EXAMPLES = {}
 
 

@@ -617,7 +617,7 @@ def test_propagation_shapes():
             r"e must lie in \(1, inf\) for a hyperbola; got 0\.5",
         ),
         (lambda: conics.hyperbolic_to_true(1.0, 1.0), r"for a hyperbola; got 1\.0"),
-        (lambda: conics.radius(1.0, -0.1, 0.0), r"e must lie in \[0, inf\); got -0\.1"),
+        (lambda: conics.radius(1.0, -0.1, 0.0), r"e must lie in \[0, inf\) for a conic; got -0\.1"),
         (lambda: conics.radius(1.0, np.nan, 0.0), r"e must be finite; got nan"),
         (lambda: conics.radius(1.0, np.inf, 0.0), r"e must be finite; got inf"),
         (lambda: conics.radius(0.0, 0.5, 0.0), r"p must lie in \(0, inf\]; got 0\.0"),
@@ -672,7 +672,7 @@ def test_propagation_shapes():
             lambda: conics.radius([1.0, 2.0], [0.1, 0.2, 0.3], 0.0),
             r"shapes do not broadcast together: p \(2,\), e \(3,\)",
         ),
-        (lambda: conics.mean_motion(1.0, -1.0), r"e must lie in \[0, inf\); got -1\.0"),
+        (lambda: conics.mean_motion(1.0, -1.0), r"e must lie in \[0, inf\) for a conic; got -1\.0"),
     ],
 )
 def test_bad_input_raises_value_error_naming_value_and_range(call, message):

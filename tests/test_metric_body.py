@@ -203,8 +203,8 @@ def test_hull_of_a_dense_grid_is_fast():
 @pytest.mark.parametrize(
     ("kwargs", "match"),
     [
-        ({"e": 1.0}, r"e must lie in \[0, 1\); got 1.0"),
-        ({"e": -0.1}, r"e must lie in \[0, 1\); got -0.1"),
+        ({"e": 1.0}, r"e must lie in \[0, 1\) for an ellipse; got 1.0"),
+        ({"e": -0.1}, r"e must lie in \[0, 1\) for an ellipse; got -0.1"),
         ({"e": float("nan")}, r"e must be finite; got nan"),
         ({"ell": 0.0}, r"ell must lie in \(0, inf\]; got 0.0"),
         ({"ell": -2.0}, r"ell must lie in \(0, inf\]; got -2.0"),
@@ -230,7 +230,7 @@ def test_bad_input_raises(kwargs, match):
 @pytest.mark.parametrize(
     ("kwargs", "match"),
     [
-        ({"e": 1.0}, r"e must lie in \[0, 1\); got 1.0"),
+        ({"e": 1.0}, r"e must lie in \[0, 1\) for an ellipse; got 1.0"),
         ({"ell": 0.0}, r"ell must lie in \(0, inf\]; got 0.0"),
         ({"delta": 3}, r"delta must be an integer >= 4"),
         ({"psi": [0.0, 2.0, 1.0, 3.0]}, r"psi must be a strictly increasing"),
@@ -245,7 +245,7 @@ def test_convex_portion_bad_input(kwargs, match):
 
 
 def test_position_and_delta_bad_input():
-    with pytest.raises(ValueError, match=r"e must lie in \[0, 1\); got 1.5"):
+    with pytest.raises(ValueError, match=r"e must lie in \[0, 1\) for an ellipse; got 1.5"):
         metric_body.position_from_delta(1.5, 2.0, 0.0)
     with pytest.raises(ValueError, match=r"theta must be finite; got nan"):
         metric_body.delta_from_true_anomaly(0.2, float("nan"))

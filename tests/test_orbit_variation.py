@@ -153,10 +153,10 @@ def test_circularizes_where_the_exact_orbit_is_a_circle():
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        (dict(e=1.0), r"e must lie in \(0, 1\); got 1.0"),
-        (dict(e=1.5), r"e must lie in \(0, 1\); got 1.5"),
-        (dict(e=-0.1), r"e must lie in \(0, 1\); got -0.1"),
-        (dict(e=0.0), r"e must lie in \(0, 1\); got 0.0"),
+        (dict(e=1.0), r"e must lie in \(0, 1\) for a noncircular ellipse; got 1.0"),
+        (dict(e=1.5), r"e must lie in \(0, 1\) for a noncircular ellipse; got 1.5"),
+        (dict(e=-0.1), r"e must lie in \(0, 1\) for a noncircular ellipse; got -0.1"),
+        (dict(e=0.0), r"e must lie in \(0, 1\) for a noncircular ellipse; got 0.0"),
         (dict(psi_star=3.2), r"psi_star must lie in \[-3.14159, 3.14159\]; got 3.2"),
         (dict(psi_star=-4.0), r"psi_star must lie in \[-3.14159, 3.14159\]; got -4.0"),
         (dict(theta=np.nan), "theta must be finite; got nan"),
@@ -173,7 +173,7 @@ def test_bad_input_to_the_rates(kwargs, message):
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        (dict(e0=1.0), r"e0 must lie in \(0, 1\); got 1.0"),
+        (dict(e0=1.0), r"e0 must lie in \(0, 1\) for a noncircular ellipse; got 1.0"),
         (dict(psi_star=np.radians(181.0)), r"psi_star must lie in \[-3.14159, 3.14159\]"),
         (dict(delta_u=np.inf), "delta_u must be finite; got inf"),
         (dict(delta_u=2.0), r"delta_u must lie in \(-2.4\d+, 0.37\d+\) at this position"),

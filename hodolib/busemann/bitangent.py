@@ -28,7 +28,7 @@ from scipy.optimize import minimize
 from hodolib.busemann import metric_body
 from hodolib.busemann import necessary_condition as nc
 from hodolib.numerics.certificates import attainable_residual, chord_normal_cosine
-from hodolib.twobody.validation import in_range, positive, vectors
+from hodolib.twobody.validation import eccentricity, positive, vectors
 
 __all__ = [
     "Bitangent",
@@ -136,7 +136,7 @@ def bitangent_conditions(e, ell, point, x):
     >>> bool(np.abs(bitangent_conditions(0.5, 2.0, p, x)).max() > 1e-3)
     True
     """
-    e = float(in_range("e", e, 0.0, 1.0, high_open=True))
+    e = float(eccentricity(e, "ellipse"))
     ell = float(positive("ell", ell))
     point = vectors("point", point, dims=(3,))
     x = vectors("x", x, dims=(6,))
@@ -252,7 +252,7 @@ def bitangent_through(e, ell, body, point):
     >>> bool(b.residual < 1e-2 * b.floor), bool(b.s >= b.s_hull)
     (True, True)
     """
-    e = float(in_range("e", e, 0.0, 1.0, high_open=True))
+    e = float(eccentricity(e, "ellipse"))
     ell = float(positive("ell", ell))
     point = vectors("point", point, dims=(3,))
     if point.ndim != 1:
@@ -339,7 +339,7 @@ def certify_bitangent(e, ell, body, point, bitangent):
     >>> bool(0 <= c.hull_gap < c.hull_bound)
     True
     """
-    e = float(in_range("e", e, 0.0, 1.0, high_open=True))
+    e = float(eccentricity(e, "ellipse"))
     ell = float(positive("ell", ell))
     point = vectors("point", point, dims=(3,))
     size = np.sqrt(2.0 * ell**3)

@@ -29,7 +29,7 @@ that unit (canonical units, ``mu = 1``, unless stated).
 import numpy as np
 
 from hodolib.twobody import conics
-from hodolib.twobody.validation import finite, in_range, positive, vectors
+from hodolib.twobody.validation import eccentricity, finite, in_range, positive, vectors
 
 
 def orbit_point(r, v, mu=1.0):
@@ -112,10 +112,10 @@ def orbit_point_from_elements(ell, e, argp):
     >>> orbit_point_from_elements(2.0, 1.5, 0.0)
     Traceback (most recent call last):
     ...
-    ValueError: e must lie in [0, 1]; got 1.5
+    ValueError: e must lie in [0, 1] for an ellipse or its degenerate limit; got 1.5
     """
     ell = positive("ell", ell)
-    e = in_range("e", e, 0.0, 1.0)
+    e = eccentricity(e, "closed")
     argp = finite("argp", argp)
     ell, e, argp = np.broadcast_arrays(ell, e, argp)
     return np.stack([-ell * e * np.cos(argp), -ell * e * np.sin(argp), ell], axis=-1)

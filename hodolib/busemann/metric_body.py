@@ -36,7 +36,7 @@ from scipy.spatial import ConvexHull
 
 from hodolib.busemann import configuration_space
 from hodolib.twobody import conics
-from hodolib.twobody.validation import finite, in_range, positive, vectors
+from hodolib.twobody.validation import eccentricity, finite, in_range, positive, vectors
 
 __all__ = [
     "MetricBodyHull",
@@ -61,11 +61,6 @@ __all__ = [
 ]
 
 _TAU = 2.0 * np.pi
-
-
-def _eccentricity(e):
-    # The metric body of a degenerate (e = 1) ellipse is not defined: v is infinite at O.
-    return in_range("e", e, 0.0, 1.0, high_open=True)
 
 
 def position_from_delta(e, ell, delta):
@@ -102,7 +97,7 @@ def position_from_delta(e, ell, delta):
     >>> float(r), round(float(np.degrees(theta)), 9)
     (1.0, 120.0)
     """
-    return _position(_eccentricity(e), positive("ell", ell), finite("delta", delta))
+    return _position(eccentricity(e, "ellipse"), positive("ell", ell), finite("delta", delta))
 
 
 def _position(e, ell, delta):
@@ -140,7 +135,7 @@ def anomaly_parameters(e, theta, psi_star):
     >>> round(float(np.degrees(d)), 6), round(float(p), 12) + 0.0
     (36.869898, 0.0)
     """
-    e = _eccentricity(e)
+    e = eccentricity(e, "ellipse")
     theta = finite("theta", theta)
     psi_star = finite("psi_star", psi_star)
     gamma = conics.flight_path_angle(e, theta)
@@ -172,9 +167,9 @@ def delta_from_true_anomaly(e, theta):
     >>> delta_from_true_anomaly(1.0, 0.0)
     Traceback (most recent call last):
     ...
-    ValueError: e must lie in [0, 1); got 1.0
+    ValueError: e must lie in [0, 1) for an ellipse; got 1.0
     """
-    e = _eccentricity(e)
+    e = eccentricity(e, "ellipse")
     theta = finite("theta", theta)
     return np.asarray(theta - 2.0 * conics.flight_path_angle(e, theta))[()]
 
@@ -192,7 +187,7 @@ def _semi_axes(e, ell, delta, dv, mu):
 
 
 def _checked(e, ell, delta, psi, dv, mu):
-    e = _eccentricity(e)
+    e = eccentricity(e, "ellipse")
     ell = positive("ell", ell)
     delta = finite("delta", delta)
     psi = finite("psi", psi)
@@ -490,9 +485,9 @@ def impulse_displacement(e, ell, delta, psi, dv, mu=1.0):
     >>> impulse_displacement(1.0, 2.0, 0.0, 0.0, 1e-6)
     Traceback (most recent call last):
     ...
-    ValueError: e must lie in [0, 1); got 1.0
+    ValueError: e must lie in [0, 1) for an ellipse; got 1.0
     """
-    e = _eccentricity(e)
+    e = eccentricity(e, "ellipse")
     ell = positive("ell", ell)
     point = configuration_space.orbit_point_from_elements(ell, e, 0.0)
     change = apply_impulse(point, delta, psi, dv, mu) - point
@@ -545,7 +540,7 @@ def metric_body_from_impulses(e, ell, delta, psi, dv, mu=1.0, *, order=2):
     """
     from hodolib.numerics.differences import central_difference
 
-    e = _eccentricity(e)
+    e = eccentricity(e, "ellipse")
     ell = positive("ell", ell)
     delta, psi = finite("delta", delta), finite("psi", psi)
     dv = positive("dv", dv)
@@ -644,7 +639,7 @@ def impulse_difference_error(e, ell, delta, dv, *, order=2, mu=1.0):
     """
     if order not in _STENCIL_WEIGHT:
         raise ValueError(f"order must be 2 or 4; got {order!r}")
-    e = _eccentricity(e)
+    e = eccentricity(e, "ellipse")
     ell = positive("ell", ell)
     delta = finite("delta", delta)
     dv = positive("dv", dv)
@@ -813,7 +808,7 @@ def convex_portion(e, ell, delta=360, psi=180, *, dv=1.0, mu=1.0):
     >>> np.unique(np.degrees(body.psi[np.nonzero(body.on_hull)[1]])).round(6)
     array([  0., 180.])
     """
-    e = float(_eccentricity(e))
+    e = float(eccentricity(e, "ellipse"))
     ell = float(positive("ell", ell))
     dv = float(positive("dv", dv))
     mu = float(positive("mu", mu))

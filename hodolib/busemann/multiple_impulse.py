@@ -29,7 +29,7 @@ from scipy.optimize import brentq
 from hodolib.busemann import metric_body
 from hodolib.busemann import necessary_condition as nc
 from hodolib.busemann import orbit_variation as ov
-from hodolib.twobody.validation import finite, in_range, positive
+from hodolib.twobody.validation import eccentricity, finite, in_range, positive
 
 __all__ = [
     "Corner",
@@ -55,10 +55,6 @@ _SCAN = 0.1
 
 def _wrap(angle):
     return np.angle(np.exp(1j * np.asarray(angle, dtype=float)))
-
-
-def _elliptic(name, e):
-    return in_range(name, e, 0.0, 1.0, low_open=True, high_open=True)
 
 
 def _direction(name, psi_star):
@@ -101,9 +97,9 @@ def minimum_escape_impulse(e, ell, *, length_unit=1.0):
     >>> minimum_escape_impulse(1.0, 1.0)
     Traceback (most recent call last):
     ...
-    ValueError: e must lie in [0, 1); got 1.0
+    ValueError: e must lie in [0, 1) for an ellipse; got 1.0
     """
-    e = in_range("e", e, 0.0, 1.0, high_open=True)
+    e = eccentricity(e, "ellipse")
     lam = positive("ell", ell) / positive("length_unit", length_unit)
     return _minimum_escape(e, lam)[()]
 
@@ -151,7 +147,7 @@ def lip_margin(e, theta, psi_star):
     >>> np.degrees(m).round(3), edge.tolist()
     (array([2.775, 2.775]), ['mantle', 'mantle'])
     """
-    e = in_range("e", e, 0.0, 1.0, high_open=True)
+    e = eccentricity(e, "ellipse")
     return _lip_margin(e, finite("theta", theta), _direction("psi_star", psi_star))
 
 
@@ -219,7 +215,7 @@ def bitangent_partner(e, theta, psi_star, edge):
     >>> round(float(np.degrees(c.theta)), 2), round(float(np.degrees(c.psi_star)), 2), c.surface
     (-138.01, 171.97, 'mantle')
     """
-    e = float(_elliptic("e", e))
+    e = float(eccentricity(e, "noncircular ellipse"))
     theta = float(finite("theta", theta))
     psi_star = float(_direction("psi_star", psi_star))
     if edge not in ("mantle", "top", "bottom"):
@@ -381,7 +377,7 @@ def follow_impulse(
     ...
     ValueError: the impulse ψ* = 20° at θ = 150° of the orbit e = 0.6 is not on the convex portion of the metric body (it lies 7.12° outside its top edge): it cannot be optimal
     """  # noqa: E501
-    e0 = float(_elliptic("e0", e0))
+    e0 = float(eccentricity(e0, "noncircular ellipse", name="e0"))
     ell0 = float(positive("ell0", ell0))
     theta0 = float(finite("theta0", theta0))
     psi_star = float(_direction("psi_star", psi_star))
@@ -612,7 +608,7 @@ def multiple_impulse_maneuver(
     """
     if int(max_impulses) != max_impulses or max_impulses < 1:
         raise ValueError(f"max_impulses must be an integer >= 1; got {max_impulses!r}")
-    e0 = float(_elliptic("e0", e0))
+    e0 = float(eccentricity(e0, "noncircular ellipse", name="e0"))
     ell0 = float(positive("ell0", ell0))
     theta0 = float(finite("theta0", theta0))
     psi_star = float(_direction("psi_star", psi_star))

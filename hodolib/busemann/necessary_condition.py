@@ -34,7 +34,7 @@ import numpy as np
 
 from hodolib.busemann import metric_body
 from hodolib.twobody import conics
-from hodolib.twobody.validation import finite, in_range
+from hodolib.twobody.validation import eccentricity, finite, in_range
 
 __all__ = [
     "GAP_TOLERANCE",
@@ -62,10 +62,6 @@ __all__ = [
 GAP_TOLERANCE = 1e-12
 
 _SEARCH = 360  # δ' samples of the support search; each local maximum is then refined
-
-
-def _eccentricity(e):
-    return in_range("e", e, 0.0, 1.0, high_open=True)
 
 
 def _unit_dv(e):
@@ -104,7 +100,7 @@ def unit_body(e, delta, psi):
     >>> rho.round(12) + 0.0, n.round(12) + 0.0
     (array([ 0. , -0.5,  0. ]), array([ 0., -1.,  0.]))
     """
-    return _unit_body(_eccentricity(e), finite("delta", delta), finite("psi", psi))
+    return _unit_body(eccentricity(e, "ellipse"), finite("delta", delta), finite("psi", psi))
 
 
 def _unit_body(e, delta, psi):
@@ -146,7 +142,7 @@ def tangent_plane_coordinates(e, delta, psi):
     >>> tangent_plane_coordinates(0.0, 0.0, np.pi / 2).round(12) + 0.0
     array([ 0., -2.,  0.])
     """
-    return _tangent_plane(_eccentricity(e), finite("delta", delta), finite("psi", psi))
+    return _tangent_plane(eccentricity(e, "ellipse"), finite("delta", delta), finite("psi", psi))
 
 
 def _tangent_plane(e, delta, psi):
@@ -325,7 +321,7 @@ def support_function(e, n):
     >>> round(float(h), 12), round(float(psi), 12) + 0.0
     (1.0, 0.0)
     """
-    e = float(_eccentricity(e))
+    e = float(eccentricity(e, "ellipse"))
     n = finite("n", n)
     if n.ndim == 0 or n.shape[-1] != 3:
         raise ValueError(f"n must have shape (..., 3); got shape {n.shape}")
@@ -367,7 +363,7 @@ def support_gap(e, delta, psi):
     >>> bool(gap[0] > 1.0), bool(abs(gap[1]) < 1e-12)
     (True, True)
     """
-    e = _eccentricity(e)
+    e = eccentricity(e, "ellipse")
     delta, psi = finite("delta", delta), finite("psi", psi)
     return _support_gap(e[()] if e.ndim == 0 else e, delta, psi)
 
@@ -466,9 +462,9 @@ def lip_boundaries(e, delta, *, n_scan=32, iterations=36):
     >>> lip_boundaries(1.2, 0.5)
     Traceback (most recent call last):
     ...
-    ValueError: e must lie in [0, 1); got 1.2
+    ValueError: e must lie in [0, 1) for an ellipse; got 1.2
     """
-    e = _eccentricity(e)
+    e = eccentricity(e, "ellipse")
     delta = np.atleast_1d(in_range("delta", delta, 0.0, np.pi)).astype(float)
     if e.ndim:
         e, delta = (np.atleast_1d(x) for x in np.broadcast_arrays(e, delta))
@@ -591,9 +587,9 @@ def necessary_condition_bounds(e, theta):
     >>> necessary_condition_bounds(-0.1, 0.0)
     Traceback (most recent call last):
     ...
-    ValueError: e must lie in [0, 1); got -0.1
+    ValueError: e must lie in [0, 1) for an ellipse; got -0.1
     """
-    return _bounds(_eccentricity(e), finite("theta", theta))
+    return _bounds(eccentricity(e, "ellipse"), finite("theta", theta))
 
 
 def _bounds(e, theta):
@@ -689,7 +685,7 @@ def satisfies_necessary_condition(e, theta, psi_star):
     ValueError: psi_star must lie in [-3.14159, 3.14159]; got 4.0
     """
     psi_star = in_range("psi_star", psi_star, -np.pi, np.pi)
-    bounds = _bounds(_eccentricity(e), finite("theta", theta))
+    bounds = _bounds(eccentricity(e, "ellipse"), finite("theta", theta))
     reversed_ = np.angle(np.exp(1j * (psi_star + np.pi)))
     # The slack absorbs the rounding of ψ* ± π (the reversed tangential impulse ±π at an
     # apse, where both bounds are exactly 0).
@@ -737,7 +733,7 @@ def slice_trace(e, c2, delta, *, n_psi=721, iterations=60):
     >>> np.degrees(psi).round(6), abs(c[..., 1] - 1.0).max() < 1e-9
     (array([[-87.388832, -20.959262]]), np.True_)
     """
-    e = float(in_range("e", e, 0.0, 1.0, low_open=True, high_open=True))
+    e = float(eccentricity(e, "noncircular ellipse"))
     level = float(finite("c2", c2))
     delta = np.atleast_1d(in_range("delta", delta, 0.0, np.pi)).astype(float)
     grid = np.linspace(-0.5 * np.pi, 0.0, n_psi)[1:-1]
@@ -881,7 +877,7 @@ def slicing_bitangents(e, c2, delta=None, *, refinements=8):
     >>> np.degrees([b.delta1[0], b.psi1[0], b.delta2[0], b.psi2[0]]).round(4)
     array([ 14.1807,  -6.3484, 117.0384, -11.7946])
     """
-    e = float(in_range("e", e, 0.0, 1.0, low_open=True, high_open=True))
+    e = float(eccentricity(e, "noncircular ellipse"))
     level = float(finite("c2", c2))
     if delta is None:
         delta = np.radians(np.arange(0.0, 180.0 + 1e-9, 0.25))

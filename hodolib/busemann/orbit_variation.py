@@ -36,7 +36,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from hodolib.twobody import conics
-from hodolib.twobody.validation import finite, in_range, positive
+from hodolib.twobody.validation import eccentricity, finite, in_range, positive
 
 __all__ = [
     "ElementRates",
@@ -73,12 +73,6 @@ class PlanarElements(NamedTuple):
     theta: np.ndarray
     #: Argument of periapsis β (from the reference axis), radians.
     beta: np.ndarray
-
-
-def _open_eccentricity(name, e):
-    # θ and β are undefined on a circle (the rate of θ, eq. (41), has a factor 1/e) and the
-    # configuration space holds ellipses only.
-    return in_range(name, e, 0.0, 1.0, low_open=True, high_open=True)
 
 
 _CIRCULAR = (
@@ -145,9 +139,9 @@ def element_rates(e, ell, theta, psi_star, *, length_unit=1.0):
     >>> element_rates(0.0, 2.0, 0.0, 0.0)
     Traceback (most recent call last):
     ...
-    ValueError: e must lie in (0, 1); got 0.0
+    ValueError: e must lie in (0, 1) for a noncircular ellipse; got 0.0
     """  # noqa: E501
-    e = _open_eccentricity("e", e)
+    e = eccentricity(e, "noncircular ellipse")
     ell = positive("ell", ell)
     theta = finite("theta", theta)
     psi_star = _direction(psi_star)
@@ -199,7 +193,7 @@ def admissible_impulse(e, ell, theta, psi_star, *, length_unit=1.0):
     >>> round(float(low), 12), round(float(high), 12)
     (-1.0, 0.414213562373)
     """
-    e = _open_eccentricity("e", e)
+    e = eccentricity(e, "noncircular ellipse")
     ell = positive("ell", ell)
     theta = finite("theta", theta)
     psi_star = _direction(psi_star)
@@ -254,7 +248,7 @@ def circularizes(e, ell, theta, psi_star, delta_u, *, length_unit=1.0):
     >>> circularizes(e, ell, np.pi / 2, -np.pi / 2, np.array([0.5, 1.0, 1.5]) * radial)
     array([False,  True,  True])
     """
-    e = _open_eccentricity("e", e)
+    e = eccentricity(e, "noncircular ellipse")
     ell = positive("ell", ell)
     theta = finite("theta", theta)
     psi_star = _direction(psi_star)
@@ -278,7 +272,7 @@ def _circularizes(e, ell_over_length, theta, psi_star, delta_u):
 
 
 def _checked_impulse(e0, ell0, theta0, psi_star, delta_u, beta0, length_unit):
-    e0 = _open_eccentricity("e0", e0)
+    e0 = eccentricity(e0, "noncircular ellipse", name="e0")
     ell0 = positive("ell0", ell0)
     theta0 = finite("theta0", theta0)
     psi_star = _direction(psi_star)

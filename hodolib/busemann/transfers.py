@@ -31,7 +31,7 @@ from scipy.optimize import brentq, minimize
 from hodolib.busemann import configuration_space
 from hodolib.twobody import conics
 from hodolib.twobody.integrator import integrate_two_body, two_body_acceleration
-from hodolib.twobody.validation import finite, in_range, positive, vectors
+from hodolib.twobody.validation import eccentricity, finite, in_range, positive, vectors
 
 __all__ = [
     "FiniteBurn",
@@ -265,7 +265,7 @@ def escape_impulse(p, e, nu, alpha, mu=1.0):
     >>> bool(np.isclose(escape_impulse(1.0, 0.0, 0.3, 0.0), np.sqrt(2) - 1))
     True
     """
-    e = in_range("e", e, 0.0, 1.0, high_open=True)
+    e = eccentricity(e, "ellipse")
     r, v = conics.perifocal_state(p, e, nu, mu)
     speed, r_mag = np.linalg.norm(v, axis=-1), np.linalg.norm(r, axis=-1)
     along = speed * np.cos(finite("alpha", alpha))
@@ -306,7 +306,7 @@ def searched_escape_impulse(p, e, *, n_nu=1200, n_alpha=360, xatol=1e-10):
     (True, True, True)
     """
     p = float(positive("p", p))
-    e = float(in_range("e", e, 0.0, 1.0, high_open=True))
+    e = float(eccentricity(e, "ellipse"))
     nu_grid, alpha_grid = np.meshgrid(
         np.linspace(-np.pi, np.pi, n_nu + 1)[:-1] + 1e-3,
         np.linspace(-np.pi, np.pi, n_alpha + 1)[:-1] + 2e-3,
@@ -369,7 +369,7 @@ def escape_legs(p, e, radius, rho):
     array([0.012728, 0.022745, 0.098588])
     """
     p = positive("p", p)
-    e = in_range("e", e, 1.0)
+    e = eccentricity(e, "open")
     radius, rho = positive("radius", radius), positive("rho", rho)
     energy, h = (e**2 - 1) / (2 * p), np.sqrt(p)
     h_small = np.sqrt(2 * rho)
@@ -413,7 +413,11 @@ def escape_legs_from_states(p, e, argp, radius, rho):
     >>> escape_legs_from_states(2.0, 1.5, 0.3, 100.0, 0.01).round(6)
     array([0.012728, 0.022745, 0.098588])
     """
-    p, e, argp = float(positive("p", p)), float(in_range("e", e, 1.0)), float(finite("argp", argp))
+    p, e, argp = (
+        float(positive("p", p)),
+        float(eccentricity(e, "open")),
+        float(finite("argp", argp)),
+    )
     radius, rho = float(positive("radius", radius)), float(positive("rho", rho))
     r, v = _planar_state(p, e, argp, -np.arccos((p / radius - 1) / e))
     r_hat = r / np.linalg.norm(r)

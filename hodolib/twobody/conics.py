@@ -37,7 +37,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from hodolib.twobody.validation import finite, in_range, positive, vectors
+from hodolib.twobody.validation import eccentricity, finite, positive, vectors
 
 __all__ = [
     "Elements",
@@ -123,28 +123,6 @@ def _broadcast(**named):
     except ValueError:
         shapes = ", ".join(f"{k} {np.shape(v)}" for k, v in named.items())
         raise ValueError(f"shapes do not broadcast together: {shapes}") from None
-
-
-def _eccentricity(e):
-    return in_range("e", e, 0.0, np.inf, high_open=True)
-
-
-def _elliptic_eccentricity(e):
-    e = finite("e", e)
-    bad = (e < 0.0) | (e >= 1.0)
-    if bad.any():
-        raise ValueError(f"e must lie in [0, 1) for an ellipse; got {float(e[bad].ravel()[0])!r}")
-    return e
-
-
-def _hyperbolic_eccentricity(e):
-    e = finite("e", e)
-    bad = e <= 1.0
-    if bad.any():
-        raise ValueError(
-            f"e must lie in (1, inf) for a hyperbola; got {float(e[bad].ravel()[0])!r}"
-        )
-    return e
 
 
 def _on_conic(e, nu):
@@ -278,7 +256,7 @@ def radius(p, e, nu):
     ValueError: nu must satisfy 1 + e cos(nu) > 0, i.e. lie strictly inside the asymptotes |nu| < arccos(-1/e) = 2.0944 for e = 2; got nu = 2.5
     """  # noqa: E501
     p = positive("p", p)
-    e = _eccentricity(e)
+    e = eccentricity(e)
     nu = finite("nu", nu)
     p, e, nu = _broadcast(p=p, e=e, nu=nu)
     return _scalar_out(p / _on_conic(e, nu))
@@ -308,7 +286,7 @@ def flight_path_angle(e, nu):
     >>> float(flight_path_angle(0.0, 1.0))
     0.0
     """
-    e = _eccentricity(e)
+    e = eccentricity(e)
     nu = finite("nu", nu)
     e, nu = _broadcast(e=e, nu=nu)
     return _scalar_out(np.arctan2(e * np.sin(nu), _on_conic(e, nu)))
@@ -338,7 +316,7 @@ def perifocal_state(p, e, nu, mu=1.0):
     (array([6.123234e-17, 1.000000e+00]), array([-1.000000e+00,  6.123234e-17]))
     """
     p = positive("p", p)
-    e = _eccentricity(e)
+    e = eccentricity(e)
     nu = finite("nu", nu)
     mu = positive("mu", mu)
     p, e, nu, mu = _broadcast(p=p, e=e, nu=nu, mu=mu)
@@ -380,7 +358,7 @@ def elements_to_state(p, e, inc, raan, argp, nu, mu=1.0):
     (array([1., 0., 0.]), array([0.000000e+00, 6.123234e-17, 1.000000e+00]))
     """
     p = positive("p", p)
-    e = _eccentricity(e)
+    e = eccentricity(e)
     inc = finite("inc", inc)
     raan = finite("raan", raan)
     argp = finite("argp", argp)
@@ -588,7 +566,7 @@ def mean_motion(p, e, mu=1.0):
     0.7071067811865476
     """
     p = positive("p", p)
-    e = _eccentricity(e)
+    e = eccentricity(e)
     mu = positive("mu", mu)
     p, e, mu = _broadcast(p=p, e=e, mu=mu)
     # (1 - e)(1 + e) rather than 1 - e**2 keeps relative accuracy as e -> 1.
@@ -727,7 +705,7 @@ def true_to_eccentric(nu, e):
     array([0.        , 1.04719755, 3.14159265, 6.28318531])
     """
     nu = finite("nu", nu)
-    e = _elliptic_eccentricity(e)
+    e = eccentricity(e, "ellipse")
     nu, e = _broadcast(nu=nu, e=e)
     return _scalar_out(_half_angle_map(nu, np.sqrt((1.0 - e) / (1.0 + e))))
 
@@ -755,7 +733,7 @@ def eccentric_to_true(E, e):
     array([0.        , 1.57079633, 3.14159265])
     """
     E = finite("E", E)
-    e = _elliptic_eccentricity(e)
+    e = eccentricity(e, "ellipse")
     E, e = _broadcast(E=E, e=e)
     return _scalar_out(_half_angle_map(E, np.sqrt((1.0 + e) / (1.0 - e))))
 
@@ -784,7 +762,7 @@ def eccentric_to_mean(E, e):
     array([0.        , 1.07079633, 3.14159265])
     """
     E = finite("E", E)
-    e = _elliptic_eccentricity(e)
+    e = eccentricity(e, "ellipse")
     E, e = _broadcast(E=E, e=e)
     return _scalar_out((1.0 - e) * E + e * _x_minus_sin(E))
 
@@ -834,7 +812,7 @@ def mean_to_eccentric(M, e):
     0.0008410614195985
     """
     M = finite("M", M)
-    e = _elliptic_eccentricity(e)
+    e = eccentricity(e, "ellipse")
     M, e = _broadcast(M=M, e=e)
     k = np.round(M / _TAU)
     Mr = M - _TAU * k
@@ -888,7 +866,7 @@ def true_to_hyperbolic(nu, e):
     ValueError: nu must satisfy 1 + e cos(nu) > 0, i.e. lie strictly inside the asymptotes |nu| < arccos(-1/e) = 2.0944 for e = 2; got nu = 2.1
     """  # noqa: E501
     nu = finite("nu", nu)
-    e = _hyperbolic_eccentricity(e)
+    e = eccentricity(e, "hyperbola")
     nu, e = _broadcast(nu=nu, e=e)
     denominator = _on_conic(e, nu)
     s = np.sqrt((e - 1.0) * (e + 1.0))
@@ -922,7 +900,7 @@ def hyperbolic_to_true(H, e):
     array([0.       , 1.       , 2.0943951])
     """
     H = finite("H", H)
-    e = _hyperbolic_eccentricity(e)
+    e = eccentricity(e, "hyperbola")
     H, e = _broadcast(H=H, e=e)
     return _scalar_out(2.0 * np.arctan(np.sqrt((e + 1.0) / (e - 1.0)) * np.tanh(0.5 * H)))
 
@@ -951,7 +929,7 @@ def hyperbolic_to_mean(H, e):
     array([0.        , 1.35040239])
     """
     H = finite("H", H)
-    e = _hyperbolic_eccentricity(e)
+    e = eccentricity(e, "hyperbola")
     H, e = _broadcast(H=H, e=e)
     return _scalar_out((e - 1.0) * H + e * _sinh_minus_x(H))
 
@@ -985,7 +963,7 @@ def mean_to_hyperbolic(M, e):
     array([  0.        ,   1.        , -13.81552437])
     """
     M = finite("M", M)
-    e = _hyperbolic_eccentricity(e)
+    e = eccentricity(e, "hyperbola")
     M, e = _broadcast(M=M, e=e)
     m = np.abs(M)
     e_minus_one = e - 1.0
@@ -1044,7 +1022,7 @@ def true_to_mean(nu, e):
     array([1.57079633, 0.61418485, 1.33333333, 2.14714372])
     """
     nu = finite("nu", nu)
-    e = _eccentricity(e)
+    e = eccentricity(e)
     nu, e = _broadcast(nu=nu, e=e)
     _on_conic(e, nu)
     out = np.empty(nu.shape)
@@ -1084,7 +1062,7 @@ def mean_to_true(M, e):
     array([1.57079633, 1.57079633, 1.57079633, 1.57079633])
     """
     M = finite("M", M)
-    e = _eccentricity(e)
+    e = eccentricity(e)
     M, e = _broadcast(M=M, e=e)
     out = np.empty(M.shape)
     ell, par, hyp = e < 1.0, e == 1.0, e > 1.0

@@ -85,6 +85,64 @@ def positive(name, x):
     return in_range(name, x, 0.0, np.inf, low_open=True)
 
 
+#: The eccentricities each kind of orbit admits: (low, high, low_open, high_open, noun).
+#: "ellipse" includes the circle; "noncircular ellipse" excludes it, for the quantities
+#: (the true anomaly, the argument of periapsis) that a circle leaves undefined.
+ORBIT_KINDS = {
+    "conic": (0.0, np.inf, False, True, "a conic"),
+    "ellipse": (0.0, 1.0, False, True, "an ellipse"),
+    "noncircular ellipse": (0.0, 1.0, True, True, "a noncircular ellipse"),
+    "closed": (0.0, 1.0, False, False, "an ellipse or its degenerate limit"),
+    "hyperbola": (1.0, np.inf, True, True, "a hyperbola"),
+    "open": (1.0, np.inf, False, True, "an escape orbit"),
+}
+
+
+def eccentricity(e, orbit="conic", name="e"):
+    """Return the eccentricity ``e`` as a float array, raising unless ``orbit`` admits it.
+
+    The one validator of an eccentricity: every public function of the library that takes
+    one calls it with the kind of orbit it handles, and its internal kernels trust the
+    result.
+
+    Parameters
+    ----------
+    e : array_like
+        Eccentricities to check.
+    orbit : str
+        One of :data:`ORBIT_KINDS`: ``"conic"`` [0, inf), ``"ellipse"`` [0, 1),
+        ``"noncircular ellipse"`` (0, 1), ``"closed"`` [0, 1] (the degenerate e = 1
+        included), ``"hyperbola"`` (1, inf) or ``"open"`` [1, inf).
+    name : str
+        The argument's name, used in the message.
+
+    Examples
+    --------
+    >>> eccentricity(0.3, "ellipse")
+    array(0.3)
+    >>> eccentricity([0.2, 1.0], "ellipse")
+    Traceback (most recent call last):
+    ...
+    ValueError: e must lie in [0, 1) for an ellipse; got 1.0
+    >>> eccentricity(0.0, "noncircular ellipse", name="e0")
+    Traceback (most recent call last):
+    ...
+    ValueError: e0 must lie in (0, 1) for a noncircular ellipse; got 0.0
+    """
+    try:
+        low, high, low_open, high_open, noun = ORBIT_KINDS[orbit]
+    except KeyError:
+        raise ValueError(
+            f"orbit must be one of {', '.join(map(repr, ORBIT_KINDS))}; got {orbit!r}"
+        ) from None
+    arr = finite(name, e)
+    bad = (arr <= low if low_open else arr < low) | (arr >= high if high_open else arr > high)
+    if bad.any():
+        rng = f"{'(' if low_open else '['}{_fmt(low)}, {_fmt(high)}{')' if high_open else ']'}"
+        raise ValueError(f"{name} must lie in {rng} for {noun}; got {_first_bad(arr, bad)!r}")
+    return arr
+
+
 def vectors(name, x, dims=(2, 3)):
     """Return ``x`` as a finite float array whose last axis has a length in ``dims``.
 

@@ -38,10 +38,11 @@ $(BUILD)/.library-stamp: $(shell find hodolib -name "*.py" -o -name "*.csv") | $
 	mkdir -p $(BUILD)
 	touch $@
 
-# The chapters execute in parallel into MyST-NB's cache first; Sphinx then only renders.
+# The chapters execute in parallel into MyST-NB's cache first; Sphinx then only renders,
+# reading and writing the pages on every core.
 book: $(STAMP) $(BUILD)/.library-stamp
 	$(PY) -m hodolib.edition.execute book
-	$(VENV)/bin/jupyter-book build book -W -n --keep-going
+	$(PY) -m hodolib.edition.render book -W -n --keep-going
 	$(PY) -m hodolib.edition.ledger $(BUILD)/ledger.json
 	@echo "The book: $(abspath $(BUILD)/html/index.html)"
 

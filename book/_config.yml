@@ -78,3 +78,7 @@ sphinx:
       - [py:class, "ndarray|array_like|callable|optional"]
     bibtex_reference_style: author_year
     suppress_warnings: ["mystnb.unknown_mime_type"]
+
+# The book is built to HTML only; the LaTeX helper would also force Sphinx to read serially.
+latex:
+  use_jupyterbook_latex: false

@@ -20,7 +20,6 @@ from jupyter_cache import get_cache
 from hodolib.edition.execute import toc_chapters
 
 ROOT = Path(__file__).resolve().parents[1]
-JB = Path(sys.executable).with_name("jupyter-book")
 TARGETS = {
     "clean build": 240.0,
     "no-change rebuild": 20.0,
@@ -93,7 +92,8 @@ def build(book, env):
     start = time.perf_counter()
     for command in (
         [sys.executable, "-m", "hodolib.edition.execute", str(book)],
-        [str(JB), "build", str(book), "-W", "-n", "--keep-going", "-q"],
+        [sys.executable, "-m", "hodolib.edition.render", str(book), "-W", "-n", "--keep-going"]
+        + ["-q"],
     ):
         run = subprocess.run(command, capture_output=True, text=True, env=env)
         if run.returncode != 0:

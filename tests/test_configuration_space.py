@@ -148,7 +148,8 @@ def test_points_outside_sigma_are_rejected():
 
 
 def test_bad_arguments_name_the_value_and_range():
-    with pytest.raises(ValueError, match=r"e must lie in \[0, 1\] for an ellipse or its degenerate limit; got 1\.5"):
+    closed = r"e must lie in \[0, 1\] for an ellipse or its degenerate limit; got 1\.5"
+    with pytest.raises(ValueError, match=closed):
         cs.orbit_point_from_elements(1.0, 1.5, 0.0)
     with pytest.raises(ValueError, match=r"ell must lie in \(0, inf\]; got 0\.0"):
         cs.orbit_point_from_elements(0.0, 0.5, 0.0)

@@ -110,8 +110,14 @@ def test_lip_breaks_up_above_e_092():
 @pytest.mark.parametrize(
     "call, match",
     [
-        (lambda: nc.necessary_condition_bounds(1.0, 0.0), r"e must lie in \[0, 1\) for an ellipse; got 1.0"),
-        (lambda: nc.necessary_condition_bounds(-0.2, 0.0), r"e must lie in \[0, 1\) for an ellipse; got -0.2"),
+        (
+            lambda: nc.necessary_condition_bounds(1.0, 0.0),
+            r"e must lie in \[0, 1\) for an ellipse; got 1\.0",
+        ),
+        (
+            lambda: nc.necessary_condition_bounds(-0.2, 0.0),
+            r"e must lie in \[0, 1\) for an ellipse; got -0\.2",
+        ),
         (lambda: nc.lip_boundaries(0.5, 4.0), r"delta must lie in \[0, 3.14159\]"),
         (lambda: nc.satisfies_necessary_condition(0.5, 0.0, -3.2), "psi_star must lie in"),
         (lambda: nc.tangent_plane_coordinates(0.5, np.nan, 0.0), "delta must be finite"),

@@ -5,15 +5,12 @@ import os
 import shutil
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 
 from conftest import ROOT
 
 pytestmark = pytest.mark.book
-
-JB = Path(sys.executable).with_name("jupyter-book")
 
 HEADER = """---
 jupytext:
@@ -50,7 +47,7 @@ def make_book(path, reference=1.0, prose="Some prose."):
 
 def build(path):
     run = subprocess.run(
-        [str(JB), "build", str(path), "-W", "-n", "--keep-going"],
+        [sys.executable, "-m", "hodolib.edition.render", str(path), "-W", "-n", "--keep-going"],
         capture_output=True,
         text=True,
         env={**os.environ, "HODOLIB_FIGURE_DIR": str(path / "figs")},

@@ -85,9 +85,10 @@ def positive(name, x):
     return in_range(name, x, 0.0, np.inf, low_open=True)
 
 
-#: The eccentricities each kind of orbit admits: (low, high, low_open, high_open, noun).
-#: "ellipse" includes the circle; "noncircular ellipse" excludes it, for the quantities
-#: (the true anomaly, the argument of periapsis) that a circle leaves undefined.
+#: For each kind of orbit, the eccentricities it admits, as ``(low, high, low_open,
+#: high_open, noun)``. An "ellipse" includes the circle; a "noncircular ellipse" excludes
+#: it, for the quantities (the true anomaly, the argument of periapsis) that a circle
+#: leaves undefined.
 ORBIT_KINDS = {
     "conic": (0.0, np.inf, False, True, "a conic"),
     "ellipse": (0.0, 1.0, False, True, "an ellipse"),

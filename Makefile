@@ -10,7 +10,7 @@ STAMP := $(VENV)/.installed
 # grep -v: it succeeds on empty input, so that pipefail still reports a failing pip.)
 QUIET_PIP := sed "/is ignored: it is neither a file nor a directory/d"
 
-.PHONY: help venv book figures test lint unit book-tests browser chromium second-env mutate bench expect lab clean
+.PHONY: help venv book figures test lint unit book-tests browser chromium second-env mutate mutate-sample bench expect lab clean
 
 help:
 	@echo "make book     build the book (executes every chapter, regenerates every figure)"
@@ -19,6 +19,7 @@ help:
 	@echo "make lab      JupyterLab with jupytext: open a chapter's .md as a notebook"
 	@echo "make second-env  execute every chapter again under another numeric environment"
 	@echo "make mutate   the mutation test: misprinted transcriptions must fail their own items"
+	@echo "make mutate-sample  CI's sample of it: one item a chapter, drawn from the commit"
 	@echo "make bench    build and chapter timings"
 	@echo "make expect   raise tests/ledger_expected.json to the current ledger"
 	@echo "make clean    remove the build and the virtual environment"
@@ -102,6 +103,10 @@ second-env: $(STAMP)
 MUTATE_ARGS ?= --per-chapter 5
 mutate: $(STAMP)
 	$(PY) scripts/mutate.py $(MUTATE_ARGS)
+
+# CI's sample: one item in every chapter, drawn from the commit tested.
+mutate-sample: $(STAMP)
+	$(PY) scripts/mutate.py --per-chapter 1 --seed-from-commit
 
 test: lint unit book book-tests browser
 

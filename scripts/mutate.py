@@ -1,6 +1,7 @@
 """The mutation test of the ledger: a misprinted transcription must fail its own item.
 
-    python scripts/mutate.py [--per-chapter N | --all] [--seed S] [--items ID ...] [CHAPTER ...]
+    python scripts/mutate.py [--per-chapter N | --all] [--seed S | --seed-from-commit]
+                             [--items ID ...] [CHAPTER ...]
 
 For each sampled item, the chapter that transcribes it is executed once with that item's
 printed form perturbed (``hodolib.edition.verify.mutant``: one side scaled by 8/7, the
@@ -8,8 +9,10 @@ right or, for ``ID@lhs``, the left), as if the report had printed it so. The ite
 derivation or check must then fail, and the failure must name that item: a mutant that
 survives, or that is caught only by some later item, shows a layer that does not test what
 its name says. The items and sides are drawn anew on each run (the seed is printed, so that
-a run can be repeated); the share of mutants killed and every survivor are printed and
-written to ``book/_build/mutation.json``. The exit status is 1 if any mutant survived.
+a run can be repeated), or from the commit checked out (``--seed-from-commit``, as CI does:
+each commit draws its own sample, and the same sample every time it is tested). The share
+of mutants killed and every survivor are printed and written to
+``book/_build/mutation.json``. The exit status is 1 if any mutant survived.
 """
 
 import argparse
@@ -17,6 +20,7 @@ import json
 import os
 import random
 import re
+import subprocess
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -57,9 +61,17 @@ def main(argv=None):
     parser.add_argument("--all", action="store_true", help="every transcribed item")
     parser.add_argument("--items", nargs="+", help="these items only")
     parser.add_argument("--seed", type=int, default=None)
+    parser.add_argument(
+        "--seed-from-commit", action="store_true", help="seed from the commit checked out"
+    )
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--timeout", type=int, default=300)
     args = parser.parse_args(argv)
+    if args.seed_from_commit:
+        head = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=True
+        )
+        args.seed = int(head.stdout.strip()[:8], 16)
     seed = args.seed if args.seed is not None else time.time_ns() % 2**32
     rng = random.Random(seed)
     chapters = [p.resolve() for p in args.chapters] or toc_chapters(ROOT / "book")

@@ -20,6 +20,7 @@ time under another numeric environment (``make second-env``).
 """
 
 import argparse
+import json
 import os
 import re
 import sys
@@ -33,6 +34,11 @@ from hodolib.edition.ledger import write_ledger
 
 #: Where MyST-NB keeps its cache, relative to the book (Jupyter Book's default).
 CACHE = Path("_build") / ".jupyter_cache"
+
+#: Each chapter's last execution time, kept beside the cache (not in it, so that it survives
+#: the cache being emptied by a change to the library): the next build starts the longest
+#: chapters first.
+TIMES = "execution-times.json"
 
 
 def toc_chapters(book):
@@ -115,7 +121,8 @@ def main(argv=None):
     if args.timeout is None:
         config = yaml.safe_load((book / "_config.yml").read_text()) or {}
         args.timeout = int((config.get("execute") or {}).get("timeout", 300))
-    cache = get_cache(str(args.cache.resolve() if args.cache else book / CACHE))
+    cache_dir = args.cache.resolve() if args.cache else book / CACHE
+    cache = get_cache(str(cache_dir))
     chapters = toc_chapters(book)
     todo, previous = [], {}
     for path in chapters:
@@ -123,10 +130,16 @@ def main(argv=None):
             cache.match_cache_notebook(read_chapter(path))
         except KeyError:
             todo.append(path)
-    # longest first, from the times the cache recorded for earlier versions of a chapter
+    # Longest first, from the times of earlier executions of each chapter: the two cores
+    # then finish together instead of one waiting for a long chapter started last.
+    times_file = cache_dir.parent / TIMES
+    if times_file.exists():
+        previous.update(json.loads(times_file.read_text(encoding="utf-8")))
     for record in cache.list_cache_records():
-        previous[record.uri] = record.data.get("execution_seconds", 0.0)
-    todo.sort(key=lambda p: -previous.get(str(p), 60.0))
+        if Path(record.uri).is_relative_to(book):
+            name = Path(record.uri).relative_to(book).as_posix()
+            previous[name] = record.data.get("execution_seconds", 0.0)
+    todo.sort(key=lambda p: -previous.get(p.relative_to(book).as_posix(), 60.0))
     print(
         f"{len(chapters) - len(todo)} of {len(chapters)} chapters cached; executing "
         f"{len(todo)} on {min(args.jobs, max(len(todo), 1))} processes",
@@ -145,11 +158,14 @@ def main(argv=None):
                     check_validity=False,
                     overwrite=True,
                 )
+                previous[name] = seconds
                 print(f"[{k}/{len(todo)}] {name}: {seconds:.1f} s", flush=True)
             else:
                 failures.append((name, error))
                 print(f"[{k}/{len(todo)}] {name}: FAILED after {seconds:.1f} s", flush=True)
     print(f"executed in {time.perf_counter() - start:.1f} s", flush=True)
+    times_file.parent.mkdir(parents=True, exist_ok=True)
+    times_file.write_text(json.dumps(previous, indent=1, sort_keys=True) + "\n", encoding="utf-8")
     for name, error in failures:
         print(f"\n===== {name} failed =====\n{error}", file=sys.stderr)
     if failures:

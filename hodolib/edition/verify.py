@@ -31,6 +31,7 @@ import re
 
 import numpy as np
 import sympy as sp
+from sympy.core.function import AppliedUndef
 
 from hodolib.edition.ledger import catalogue_item
 
@@ -398,8 +399,12 @@ def erratum(
                 f"{item_id}: the corrected form is not what the derivation gives; part {k}: "
                 f"derived - corrected = {sp.simplify(d - c)}"
             )
+    # Numbers first: a printed part that differs from the derived one at a sampled point
+    # cannot be proven equal to it, and the symbolic attempt is slow exactly then.
     differing = [
-        (d, p) for d, p, eq in _pairs(item_id, derived, printed, subs) if not _proven_same(d, p, eq)
+        (d, p)
+        for d, p, eq in _pairs(item_id, derived, printed, subs)
+        if not _cannot_tell_apart(d, p, eq)
     ]
     if not differing:
         raise VerificationError(
@@ -1181,19 +1186,38 @@ def _proven_same(a, b, equation=False):
 def _cannot_tell_apart(a, b, equation=False, tries=12):
     """True when a and b agree (or, as equations' residuals, are proportional) at every
     sampled point, or sympy proves them the same: a comparison of them could not fail."""
-    symbols = sorted(a.free_symbols | b.free_symbols, key=str)
+    # A derivative of an unknown function is a value of its own at a point: a symbol in
+    # its place (and in the function's), so that numpy can evaluate the rest.
+    unknown = sorted(
+        (
+            d
+            for d in a.atoms(sp.Derivative, AppliedUndef) | b.atoms(sp.Derivative, AppliedUndef)
+            if d.atoms(AppliedUndef)
+        ),
+        key=str,
+    )
+    # xreplace works from the top: a derivative is replaced whole, before its function
+    stand_ins = {d: sp.Dummy(f"u{k}") for k, d in enumerate(unknown)}
+    na, nb = a.xreplace(stand_ins), b.xreplace(stand_ins)
+    symbols = sorted(na.free_symbols | nb.free_symbols, key=str)
     try:
-        f = sp.lambdify(symbols, [a, b], modules="numpy", dummify=True)
-    except Exception:  # e.g. an unevaluated Derivative, which numpy cannot print
+        f = sp.lambdify(symbols, [na, nb], modules="numpy", dummify=True)
+    except Exception:  # a function numpy cannot print
         return _proven_same(a, b, equation)
     rng = random.Random(7)
     ratios = []
     for _ in range(tries):
-        point = [complex(rng.uniform(0.1, 0.9)) for _ in symbols]
+        point = [rng.uniform(0.1, 0.9) for _ in symbols]
         with np.errstate(all="ignore"):
             try:
-                va, vb = (complex(v) for v in f(*point))
-            except (TypeError, ValueError, ZeroDivisionError):
+                # complex, so that a square root of a negative value is a value, not a NaN
+                va, vb = (complex(v) for v in f(*[complex(x) for x in point]))
+            except TypeError:  # e.g. atan2, which has no complex form: real points then
+                try:
+                    va, vb = (complex(v) for v in f(*point))
+                except (TypeError, ValueError, ZeroDivisionError):
+                    continue
+            except (ValueError, ZeroDivisionError):
                 continue
         if not (np.isfinite(va) and np.isfinite(vb)):
             continue

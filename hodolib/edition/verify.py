@@ -174,13 +174,16 @@ def mutant(expr, side="rhs"):
     Eq(8*y/7, 2*x)
     >>> mutant([sp.Eq(0, x - y), x])
     [Eq(0, x - y + 1/7), x]
+    >>> mutant(sp.Le(x, y), side="lhs")
+    8*x/7 <= y
     """
     if isinstance(expr, (list, tuple)):
         return type(expr)([mutant(expr[0], side=side), *expr[1:]])
-    if isinstance(expr, sp.Eq):
+    if isinstance(expr, sp.core.relational.Relational):
+        # an equation or an inequality, kept unevaluated: x <= 8 x / 7 must stay a relation
         if side == "lhs":
-            return sp.Eq(_perturbed(expr.lhs, expr.rhs), expr.rhs)
-        return sp.Eq(expr.lhs, _perturbed(expr.rhs, expr.lhs))
+            return expr.func(_perturbed(expr.lhs, expr.rhs), expr.rhs, evaluate=False)
+        return expr.func(expr.lhs, _perturbed(expr.rhs, expr.lhs), evaluate=False)
     return _perturbed(sp.sympify(expr), None)
 
 
@@ -191,7 +194,7 @@ def _perturbed(e, other):
 
 
 def _sides(expr):
-    return ("rhs", "lhs") if isinstance(expr, sp.Eq) else ("rhs",)
+    return ("rhs", "lhs") if isinstance(expr, sp.core.relational.Relational) else ("rhs",)
 
 
 # --------------------------------------------------------------------------------------

@@ -28,6 +28,9 @@ $(STAMP): requirements.txt pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.txt 2>&1 | $(QUIET_PIP)
 	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e . 2>&1 | $(QUIET_PIP)
+	@# jsonschema's optional IRI format checker compiles 39 grammars when nbformat is first
+	@# imported: 2.8 s in every kernel that glues a value. Nothing here validates IRIs.
+	$(PY) -m pip uninstall --quiet --disable-pip-version-check -y rfc3987-syntax 2>&1 | $(QUIET_PIP)
 	touch $@
 
 venv: $(STAMP)

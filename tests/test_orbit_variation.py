@@ -188,3 +188,25 @@ def test_bad_input_to_the_integration(kwargs, message):
     if "method" not in kwargs and "step" not in kwargs:
         with pytest.raises(ValueError, match=message):
             ov.impulse_exact(**call)
+
+
+def test_given_rates_are_integrated_in_place_of_the_library_ones():
+    """The library's own rates passed as ``rates`` give the default integration; scaled
+    rates give a different orbit, so the argument is used."""
+
+    def library(e, ell, theta, psi_star):
+        out = ov.element_rates(e, ell, theta, psi_star)
+        return out.d_ell, out.d_theta, out.d_e
+
+    def doubled(e, ell, theta, psi_star):
+        return tuple(2 * r for r in library(e, ell, theta, psi_star))
+
+    args = (np.array([0.3, 0.6]), 1.2, np.array([0.4, 2.5]), np.array([0.1, -0.2]), 0.05)
+    default = ov.integrate_impulse(*args)
+    given = ov.integrate_impulse(*args, rates=library)
+    for a, b in zip(default, given, strict=True):
+        np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-13)
+    twice = ov.integrate_impulse(*args, rates=doubled)
+    assert np.all(np.abs(twice.ell - default.ell) > 1e-3)
+    with pytest.raises(ValueError, match="rates must be a callable"):
+        ov.integrate_impulse(*args, rates=3.0)

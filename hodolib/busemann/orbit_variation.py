@@ -386,6 +386,7 @@ def integrate_impulse(
     step=1e-3,
     rtol=1e-12,
     atol=1e-12,
+    rates=None,
 ):
     """Follow a finite impulse of fixed direction ψ* through Culp's rate equations.
 
@@ -419,6 +420,11 @@ def integrate_impulse(
         Euler step in u, > 0.
     rtol, atol : float, optional
         DOP853 tolerances, > 0.
+    rates : callable, optional
+        ``rates(e, ell, theta, psi_star) -> (dℓ/du, dθ/du, de/du)``, arrays in, arrays
+        out, with ℓ in units of L: another form of (40), (41), (43) to integrate in place
+        of the library's (a transcription of the printed equations, to be checked against
+        :func:`impulse_exact` through the same integration).
 
     Returns
     -------
@@ -444,6 +450,16 @@ def integrate_impulse(
     >>> coarse = integrate_impulse(0.6, 1.0, np.pi, 0.0, 0.2, method="euler")
     >>> round(float(coarse.e - fine.e), 6), round(float(coarse.ell - fine.ell), 6)
     (0.00019, -0.000356)
+
+    The rates may be given; these are (40), (41), (43) for a tangential impulse at
+    apoapsis, where ψ = ψ* = 0, δ = π and Z = 1 + e:
+
+    >>> def tangential_at_apoapsis(e, ell, theta, psi_star):
+    ...     scale = np.sqrt(2 * ell * (1 - e * e)) / (1 + e)
+    ...     return ell * scale, 0 * e, -scale * (1 + e)
+    >>> given = integrate_impulse(0.6, 1.0, np.pi, 0.0, 0.2, rates=tangential_at_apoapsis)
+    >>> bool(np.isclose(given.ell, fine.ell, rtol=1e-11))
+    True
     >>> integrate_impulse(0.6, 1.0, np.pi, 4.0, 0.2)
     Traceback (most recent call last):
     ...
@@ -463,16 +479,27 @@ def integrate_impulse(
     y0 = np.stack([ell0 / length_unit, e0, theta0]).reshape(3, -1)
     psi_flat, du_flat = psi_star.ravel(), delta_u.ravel()
 
-    def rates(y, scale):
-        d_lam, d_theta, d_e = _rates(y[1], y[0], y[2], psi_flat)
-        return scale * np.stack([y[0] * d_lam, d_e, d_theta])
+    if rates is None:
+
+        def given(e, ell, theta, psi):
+            d_lam, d_theta, d_e = _rates(e, ell, theta, psi)
+            return ell * d_lam, d_theta, d_e
+
+    elif callable(rates):
+        given = rates
+    else:
+        raise ValueError(f"rates must be a callable or None; got {rates!r}")
+
+    def rates_of(y, scale):
+        d_ell, d_theta, d_e = np.broadcast_arrays(*given(y[1], y[0], y[2], psi_flat), y[0])[:3]
+        return scale * np.stack([d_ell, d_e, d_theta])
 
     if method == "euler":
         y = y0.copy()
         remaining = np.abs(du_flat)
         for k in range(int(np.ceil(remaining.max() / step))):
             h = np.clip(remaining - k * step, 0.0, step) * np.sign(du_flat)
-            y = y + rates(y, h)
+            y = y + rates_of(y, h)
             if (y[1] <= 0.0).any():
                 raise ValueError(_CIRCULAR)
             if (y[1] >= 1.0).any():
@@ -484,7 +511,7 @@ def integrate_impulse(
 
         circular.terminal = True
         sol = solve_ivp(
-            lambda s, y: rates(y.reshape(3, -1), du_flat).ravel(),
+            lambda s, y: rates_of(y.reshape(3, -1), du_flat).ravel(),
             (0.0, 1.0),
             y0.ravel(),
             method="DOP853",

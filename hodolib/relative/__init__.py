@@ -6,7 +6,9 @@
   velocity ellipse (Eades's "hodograph" of the relative motion);
 - :mod:`hodolib.relative.shell_coordinates` -- curvilinear shell coordinates;
 - :mod:`hodolib.relative.line_of_sight` -- line-of-sight angles;
-- :mod:`hodolib.relative.intercept` -- ejected objects, intercept and rendezvous;
+- :mod:`hodolib.relative.ejection` -- objects ejected from the target: their linear
+  solution and its traces;
+- :mod:`hodolib.relative.intercept` -- intercept and rendezvous;
 - :mod:`hodolib.relative.second_order` -- the second-order correction;
 - :mod:`hodolib.relative.thrusting` -- a particle under constant thrust;
 - :mod:`hodolib.relative.symbolic` -- sympy helpers for the linearised equations: truncated

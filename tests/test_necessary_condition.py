@@ -153,3 +153,46 @@ def test_support_function_bounds_the_body():
     dd, pp = np.meshgrid(np.linspace(0, 2 * np.pi, 721), np.linspace(0, 2 * np.pi, 361))
     sample = nc.unit_body(e, dd, pp)[0].reshape(-1, 3)
     assert np.all((sample @ n.T).max(axis=0) <= h + 1e-14)
+
+
+@pytest.mark.parametrize("e", [0.0, 0.2, 0.6, 0.9])
+def test_membership_agrees_with_the_bounds(e):
+    """The point test (the support gap at the point) and the bisected bounds agree on every
+    impulse farther than the bisection's resolution from an edge, on both bodies, and the
+    array form (one search grid per eccentricity) equals the scalar one."""
+    rng = np.random.default_rng(int(e * 10) + 7)
+    theta = rng.uniform(-np.pi, np.pi, 400)
+    b = nc.necessary_condition_bounds(e, theta)
+    # half of the directions near the band, half anywhere; the reversed ones on the lower body
+    psi = np.concatenate(
+        [
+            b.psi_star_mantle[:200] + rng.uniform(-0.05, 0.1, 200),
+            rng.uniform(-np.pi, np.pi, 200),
+        ]
+    )
+    psi = np.angle(np.exp(1j * np.concatenate([psi, psi + np.pi])))
+    th = np.concatenate([theta, theta])
+    lo, hi = np.tile(b.psi_star_mantle, 2), np.tile(b.psi_star_top, 2)
+    expected = np.zeros(800, dtype=bool)
+    clear = np.ones(800, dtype=bool)
+    for upper in (psi, np.angle(np.exp(1j * (psi + np.pi)))):
+        expected |= (lo <= upper) & (upper <= hi)
+        clear &= np.minimum(np.abs(upper - lo), np.abs(upper - hi)) > 1e-9
+    got = nc.satisfies_necessary_condition(e, th, psi)
+    assert np.array_equal(got[clear], expected[clear])
+    assert np.array_equal(nc.satisfies_necessary_condition(np.full(800, e), th, psi), got)
+
+
+def test_unit_body_is_the_metric_body_of_size_one():
+    """The written-out point and normal of the unit body are metric_body's eqs. (20)-(23)
+    at ℓ = μ = 1 and the dv that makes R (1 - e²)^(1/2) = 1, to rounding."""
+    rng = np.random.default_rng(23)
+    e, delta, psi = rng.uniform(0, 0.95, 500), rng.uniform(-7, 7, 500), rng.uniform(-7, 7, 500)
+    rho, n = nc.unit_body(e, delta, psi)
+    dv = 1.0 / np.sqrt(2.0 * (1.0 - e * e))
+    ref = metric_body.metric_body_surface(e, 1.0, delta, psi, dv=dv)
+    normal = metric_body.metric_body_normal(e, 1.0, delta, psi, dv=dv)
+    normal /= np.linalg.norm(normal, axis=-1, keepdims=True)
+    normal *= np.sign(np.sum(normal * ref, axis=-1, keepdims=True))
+    np.testing.assert_allclose(rho, ref, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(n, normal, rtol=0, atol=1e-13)

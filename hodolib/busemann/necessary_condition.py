@@ -104,11 +104,31 @@ def unit_body(e, delta, psi):
 
 
 def _unit_body(e, delta, psi):
-    """:func:`unit_body` for checked input."""
-    dv = _unit_dv(e)
-    rho = metric_body._surface(e, 1.0, delta, psi, dv, 1.0)
-    n = metric_body._normal(e, 1.0, delta, psi, dv, 1.0)
-    rho, n = np.broadcast_arrays(rho, n)
+    """:func:`unit_body` for checked input.
+
+    The point and normal of :func:`hodolib.busemann.metric_body.metric_body_surface` and
+    :func:`~hodolib.busemann.metric_body.metric_body_normal` for the body of size 1 (ℓ = μ = 1,
+    ``R (1 - e²)^(1/2) = 1``, so the scale of the semi-axes is 1), written out in the frame
+    u = (cos δ, sin δ, 0), w = (sin δ, -cos δ, 0), k = (0, 0, 1): with
+    ``∂ρ/∂ψ = A1 (u + k) + B1 w`` and ``∂ρ/∂δ = (A2 + C2) u + A2 k + B2 w`` the products
+    u × w = -k, w × k = -u, k × u = -w give
+    ``n = (A1 B2 - A2 B1) u - A1 C2 w + (B1 (A2 + C2) - A1 B2) k``. This is the inner loop
+    of every slice trace and support test: no stacked frames, no general cross product.
+    """
+    e, delta, psi = np.broadcast_arrays(e, delta, psi)
+    c, s = np.cos(delta), np.sin(delta)
+    cp, sp = np.cos(psi), np.sin(psi)
+    one_m = 1.0 - e * c
+    z = np.sqrt(1.0 + e * e - 2.0 * e * c)
+    a, b = 1.0 / z, z / (2.0 * one_m)
+    da = -e * s / z**3
+    db = 0.5 * e * s * (one_m / z - z) / one_m**2
+    a1, b1 = -a * sp, b * cp
+    a2, b2, c2 = da * cp, db * sp - a * cp, b * sp
+    nu, nw, nk = a1 * b2 - a2 * b1, -a1 * c2, b1 * (a2 + c2) - a1 * b2
+    xi, eta = a * cp, b * sp
+    rho = np.stack([xi * c + eta * s, xi * s - eta * c, xi], axis=-1)
+    n = np.stack([nu * c + nw * s, nu * s - nw * c, nk], axis=-1)
     size = np.linalg.norm(n, axis=-1, keepdims=True)
     with np.errstate(invalid="ignore", divide="ignore"):
         n = np.where(size > 1e-13, n / size, np.nan)
@@ -223,9 +243,19 @@ def _ellipse_axes(e, delta):
 
 
 def _ellipse_support(e, n, delta):
-    """``max_ψ n · ρ(ψ, δ)`` and its ψ, for normals n (..., 3) and positions δ (...)."""
-    a, b = _ellipse_axes(e, delta)
-    na, nb = np.sum(n * a, axis=-1), np.sum(n * b, axis=-1)
+    """``max_ψ n · ρ(ψ, δ)`` and its ψ, for normals n (..., 3) and positions δ (...).
+
+    The axes of the ellipse of position δ are ``A = a (cos δ, sin δ, 1)`` and
+    ``B = b (sin δ, -cos δ, 0)`` (eqs. (20)-(21) at ψ = 0 and π/2), with the semi-axes
+    ``a = 1/Z``, ``b = Z / (2 (1 - e cos δ))`` of the body of size 1 (eqs. (7), (11)):
+    written out here, since this is the inner loop of every support search.
+    """
+    c, s = np.cos(delta), np.sin(delta)
+    ec = e * c
+    z = np.sqrt(1.0 + e * e - 2.0 * ec)
+    nx, ny, nz = n[..., 0], n[..., 1], n[..., 2]
+    na = (nx * c + ny * s + nz) / z
+    nb = (nx * s - ny * c) * (z / (2.0 * (1.0 - ec)))
     return np.hypot(na, nb), np.arctan2(nb, na)
 
 
@@ -263,18 +293,33 @@ def _support(e, n):
     rounding level of h.
     """
     grid, spacing, a, b = _search_grids(e)
+    # The search ranks the squares of the ellipse supports: the same order as the supports,
+    # without a square root over the whole grid.
     if np.ndim(e) == 0:
-        values = np.hypot(n @ a.T, n @ b.T)
+        values, other = n @ a.T, n @ b.T
     else:
-        values = np.hypot(np.einsum("...k,...jk->...j", n, a), np.einsum("...k,...jk->...j", n, b))
+        values = np.einsum("...k,...jk->...j", n, a)
+        other = np.einsum("...k,...jk->...j", n, b)
         grid, spacing = (np.broadcast_to(g, values.shape) for g in (grid, spacing))
         e = np.asarray(e)[..., None]  # against the three candidates of each normal
-    peak = (values >= np.roll(values, 1, axis=-1)) & (values >= np.roll(values, -1, axis=-1))
+    values *= values
+    other *= other
+    values += other
+    peak = values >= np.roll(values, 1, axis=-1)
+    peak &= values >= np.roll(values, -1, axis=-1)
     ranked = np.where(peak, values, -np.inf)
-    top = np.argpartition(ranked, -3, axis=-1)[..., -3:]
+    # The three largest peaks by three passes of argmax: a partition of a row that is
+    # almost all -inf is an order of magnitude slower.
+    top, picked = [], []
+    for _ in range(3):
+        k = np.argmax(ranked, axis=-1)[..., None]
+        top.append(k)
+        picked.append(np.take_along_axis(ranked, k, axis=-1))
+        np.put_along_axis(ranked, k, -np.inf, axis=-1)
+    top = np.concatenate(top, axis=-1)
+    alive = np.isfinite(np.concatenate(picked, axis=-1))
     x = np.take_along_axis(grid, top, axis=-1) if grid.ndim > 1 else grid[top]
     h = np.take_along_axis(spacing, top, axis=-1) if spacing.ndim > 1 else spacing[top]
-    alive = np.isfinite(np.take_along_axis(ranked, top, axis=-1))
     nn = n[..., None, :]
     for _ in range(5):
         fm, f0, fp = _ellipse_support(e, nn[None], np.stack([x - h, x, x + h]))[0]
@@ -655,6 +700,9 @@ def satisfies_necessary_condition(e, theta, psi_star):
     True when its point lies on the convex portion of the metric body: ψ* within the
     bounds of :func:`necessary_condition_bounds` (energy-raising impulses), or the
     reversed direction ψ* ± π within them (energy-lowering impulses, the lower body).
+    The point is tested directly by the test that defines those bounds, its support gap
+    (:func:`support_gap` at most :data:`GAP_TOLERANCE`), rather than against the bisected
+    edges: the answer is the same except within the bisection's 1e-11 rad of an edge.
 
     Parameters
     ----------
@@ -685,13 +733,34 @@ def satisfies_necessary_condition(e, theta, psi_star):
     ValueError: psi_star must lie in [-3.14159, 3.14159]; got 4.0
     """
     psi_star = in_range("psi_star", psi_star, -np.pi, np.pi)
-    bounds = _bounds(eccentricity(e, "ellipse"), finite("theta", theta))
-    reversed_ = np.angle(np.exp(1j * (psi_star + np.pi)))
-    # The slack absorbs the rounding of ψ* ± π (the reversed tangential impulse ±π at an
-    # apse, where both bounds are exactly 0).
+    e, theta, psi_star = np.broadcast_arrays(
+        eccentricity(e, "ellipse"), finite("theta", theta), psi_star
+    )
+    gamma = conics.flight_path_angle(e, theta)
+    # Where the velocity is horizontal (apses, circular orbits) the lip is the tangential
+    # impulse alone; the slack absorbs the rounding of ψ* ± π there.
     slack = 1e-12
-    inside = lambda p: (bounds.psi_star_mantle - slack <= p) & (p <= bounds.psi_star_top + slack)  # noqa: E731,E501
-    return (inside(psi_star) | inside(reversed_))[()]
+    reversed_ = np.angle(np.exp(1j * (psi_star + np.pi)))
+    inside = (np.abs(psi_star) <= slack) | (np.abs(reversed_) <= slack)
+    regular = np.abs(gamma) > 1e-9
+    if regular.any():
+        # Elsewhere the test of the lip edges themselves, at the point: its support gap
+        # (the body is centrally symmetric, ρ(ψ + π) = -ρ(ψ), so one test covers the
+        # reversed impulse on the lower body too).
+        delta = (theta - 2.0 * gamma)[regular]
+        psi = (psi_star - gamma)[regular]
+        er = e[regular]
+        on = np.empty(er.shape, dtype=bool)
+        values, inverse, counts = np.unique(er, return_inverse=True, return_counts=True)
+        inverse = inverse.ravel()
+        shared = counts[inverse] > 8
+        for k in np.flatnonzero(counts > 8):
+            rows = inverse == k
+            on[rows] = ~_off_lip(float(values[k]), delta[rows], psi[rows])[0]
+        if (~shared).any():
+            on[~shared] = ~_off_lip(er[~shared], delta[~shared], psi[~shared])[0]
+        inside[regular] = on
+    return inside[()]
 
 
 # --------------------------------------------------------------------------------------

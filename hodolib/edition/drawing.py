@@ -8,7 +8,9 @@ deterministic rule that tries candidate positions around their point and takes t
 that collides with nothing already drawn, legends go where no data lie beneath them, and
 equal-aspect panels are sized to their data. A scene in space is drawn on ordinary axes as
 an orthographic projection (:func:`orthographic`), so that its labels, extents and aspect
-are those the renderer measures.
+are those the renderer measures. Level curves of gridded values are drawn as ordinary lines
+with a legend entry (:func:`level_lines`), and a panel is framed on what it draws
+(:func:`data_limits`).
 """
 
 import numpy as np
@@ -16,11 +18,13 @@ import numpy as np
 from hodolib.twobody.validation import finite, positive
 
 __all__ = [
+    "data_limits",
     "direction_arrows",
-    "orthographic",
     "equal_aspect_figure",
     "label_points",
     "legend_clear_of_data",
+    "level_lines",
+    "orthographic",
     "tick_points",
 ]
 
@@ -405,3 +409,108 @@ def orthographic(points, elev, azim):
     horizontal = np.array([-np.sin(a), np.cos(a), 0.0])
     vertical = np.array([-np.sin(e) * np.cos(a), -np.sin(e) * np.sin(a), np.cos(e)])
     return np.stack([points @ horizontal, points @ vertical], axis=-1)
+
+
+def level_lines(ax, x, y, z, level, *, label=None, **style):
+    """Draw the curves ``z(x, y) = level`` of gridded values as lines (one legend entry).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    x, y : array_like
+        Grid coordinates, 1-D (lengths ``z.shape[1]`` and ``z.shape[0]``) or 2-D like ``z``.
+    z : array_like, shape (ny, nx)
+        Values on the grid; NaN where undefined (no curve crosses there).
+    level : float
+        The level drawn.
+    label : str, optional
+        Legend text, given to the first piece only.
+    **style
+        Line style, passed to ``ax.plot``.
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+        One line per connected piece (empty when the level is not met).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> g = np.linspace(-1.0, 1.0, 41)
+    >>> lines = level_lines(ax, g, g, np.hypot(*np.meshgrid(g, g)), 0.5, label="r = 1/2")
+    >>> len(lines), lines[0].get_label()
+    (1, 'r = 1/2')
+    >>> xy = lines[0].get_xydata()
+    >>> bool(np.allclose(np.hypot(xy[:, 0], xy[:, 1]), 0.5, atol=2e-3))
+    True
+    >>> level_lines(ax, g, g, np.zeros((41, 41)), 1.0)
+    []
+    >>> plt.close(fig)
+    """
+    import contourpy
+
+    z = np.asarray(z, dtype=float)
+    if z.ndim != 2:
+        raise ValueError(f"z must be a 2-D grid; got shape {z.shape}")
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    if x.ndim == 1 and y.ndim == 1:
+        if (y.size, x.size) != z.shape:
+            raise ValueError(f"x, y of lengths {x.size}, {y.size} do not match z {z.shape}")
+        x, y = np.meshgrid(x, y)
+    level = float(finite("level", level))
+    gen = contourpy.contour_generator(x, y, np.ma.masked_invalid(z), name="serial")
+    lines = []
+    for piece in gen.lines(level):
+        if len(piece) < 2:
+            continue
+        (line,) = ax.plot(piece[:, 0], piece[:, 1], label=label if not lines else None, **style)
+        lines.append(line)
+    return lines
+
+
+def data_limits(ax, *, margin=0.04, x_range=None, y_range=None):
+    """Set the limits of a 2-D axes to the extent of its plotted lines, with a margin.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    margin : float
+        Share of each span added on both sides.
+    x_range, y_range : tuple of float, optional
+        Limits that the framed extent may not pass (the domain of the data's variables).
+
+    Returns
+    -------
+    (x0, x1), (y0, y1) : tuple
+        The limits set.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> _ = ax.plot([100.0, 180.0], [0.6, 0.9])
+    >>> data_limits(ax, margin=0.0, y_range=(0.0, 0.85))
+    ((100.0, 180.0), (0.6, 0.85))
+    >>> plt.close(fig)
+    """
+    xy = [line.get_xydata() for line in ax.get_lines() if len(line.get_xydata())]
+    if not xy:
+        raise ValueError("the axes have no plotted lines to frame")
+    xy = np.vstack(xy)
+    xy = xy[np.isfinite(xy).all(axis=1)]
+    limits = []
+    for k, bound in enumerate((x_range, y_range)):
+        lo, hi = float(xy[:, k].min()), float(xy[:, k].max())
+        pad = margin * (hi - lo)
+        lo, hi = lo - pad, hi + pad
+        if bound is not None:
+            lo, hi = max(lo, bound[0]), min(hi, bound[1])
+        limits.append((lo, hi))
+    ax.set_xlim(*limits[0])
+    ax.set_ylim(*limits[1])
+    return tuple(limits)

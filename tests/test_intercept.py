@@ -98,3 +98,32 @@ def test_bad_input_raises():
         ic.ejected_object_state([1.0, 0.0, 0.0], np.nan)
     with pytest.raises(ValueError, match="n must lie in"):
         ic.small_arc_intercept_velocity([1.0, 0, 0], 0.1, -1.0)
+
+
+def test_exact_intercept_meets_the_target_and_is_linear_to_second_order():
+    r0 = np.array([[1.0, 0.0, 0.0], [0.3, -0.5, 0.6], [0.0, -1.0, 0.0]])
+    angles = np.array([0.3, 1.5, 4.0])
+    gaps = []
+    for d in (1e-4, 5e-5):
+        v0, arrival = ic.exact_intercept(d * r0, angles, miss=3e-14)
+        # flown again, each start alone, it meets the target at its own transfer angle
+        for k in range(len(r0)):
+            end = rm.exact_relative_motion(
+                np.r_[d * r0[k], v0[k]], [0.0, angles[k]], 1.0, 1.0, rtol=1e-13, atol=1e-13
+            )[-1]
+            assert np.abs(end[:3]).max() < 1e-13
+            np.testing.assert_allclose(end[3:], arrival[k], atol=1e-12)
+        gaps.append(np.abs(v0 - ic.intercept_velocity(d * r0, angles, 1.0)).max())
+    # the linear intercept velocity is wrong at second order in the separation
+    assert abs(np.log2(gaps[0] / gaps[1]) - 2.0) < 0.01
+
+
+def test_exact_intercept_bad_input_raises():
+    with pytest.raises(ValueError, match="phi_star must be a positive scalar"):
+        ic.exact_intercept([1e-4, 0.0, 0.0], 0.0)
+    with pytest.raises(ValueError, match="phi_star must be a positive scalar"):
+        ic.exact_intercept([[1e-4, 0.0, 0.0]] * 2, [1.0, 2.0, 3.0])
+    with pytest.raises(ValueError, match="did not converge"):
+        ic.exact_intercept([1e-4, 0.0, 0.0], 1.0, miss=1e-30, max_iterations=2)
+    with pytest.raises(ValueError, match="singular"):
+        ic.exact_intercept([1e-4, 0.0, 0.0], 2 * np.pi)

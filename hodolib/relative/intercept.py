@@ -20,6 +20,10 @@ cancels its relative velocity on arrival (:func:`impulse_schedule`).
 
 The *small-arc approximation* (III.28-III.30) keeps the leading terms of the intercept
 velocity for a short transfer (:func:`small_arc_intercept_velocity`).
+
+The *exact intercept* (:func:`exact_intercept`) is the coasting arc that meets the target
+in the exact two-body motion of both satellites: the reference against which the linear
+formulas of the report are checked.
 """
 
 import numpy as np
@@ -29,6 +33,7 @@ from hodolib.twobody.validation import finite, positive, vectors
 
 __all__ = [
     "ejected_object_state",
+    "exact_intercept",
     "impulse_schedule",
     "intercept_velocity",
     "small_arc_intercept_velocity",
@@ -219,4 +224,98 @@ def small_arc_intercept_velocity(r0, t_star, n):
             -x0 / t_star + n * y0, -y0 / t_star - n * x0, -z0 / t_star + z0 * n**2 * t_star / 3
         ),
         axis=-1,
+    )
+
+
+def exact_intercept(r0, phi_star, *, miss=1e-13, max_iterations=20):
+    """The intercept arc of the exact two-body motion, dimensionless (``r_T = n = 1``).
+
+    The initial relative velocity ``v0*`` with which the interceptor, starting from ``r0``
+    and coasting in the exact motion of both satellites
+    (:func:`hodolib.relative.motion.exact_relative_motion`, DOP853 at 1e-13), reaches the
+    target at the transfer angle ``phi*``; and the relative velocity with which it arrives,
+    the rendezvous impulse with its sign changed. Found by Newton's method with the linear
+    solution's position-velocity block as the Jacobian (fixed matrices, computed once),
+    starting from the linear intercept :func:`intercept_velocity`: the iteration contracts
+    by a factor of the order of the separation (the neglected terms are quadratic), so a
+    few integrations give the exact answer to the integration's accuracy. All starts are
+    integrated together, each sampled at its own transfer angle.
+
+    Parameters
+    ----------
+    r0 : array_like
+        Initial relative positions ``(xi_0, eta_0, zeta_0)`` in units of ``r_T``, shape (3,)
+        or (m, 3), small (the Newton iteration converges for separations well below one).
+    phi_star : array_like
+        Transfer angles ``phi_T* > 0``, a scalar or one per start (shape (m,)), none
+        singular (see :func:`intercept_velocity`).
+    miss : float, optional
+        Largest relative position allowed at ``phi*``, in units of ``r_T``; the default is
+        some ten times the integration's error of the difference of two orbits of radius one.
+    max_iterations : int, optional
+        Integrations allowed.
+
+    Returns
+    -------
+    v0, v_arrival : ndarray
+        Initial and arrival relative velocities in units of ``r_T n``, the shape of ``r0``.
+        Both are velocities relative to the rotating frame at a point where (at the start)
+        the impulse leaves the position unchanged or (at arrival) the relative position is
+        zero, so they are also the inertial velocity differences.
+
+    Raises
+    ------
+    ValueError
+        For a singular or non-positive transfer angle, or when the iteration does not bring
+        the miss below ``miss`` (a separation too large or a transfer too close to a
+        singular one).
+
+    Examples
+    --------
+    From 1e-4 r_T below the target, a quarter revolution: the exact intercept velocity
+    differs from the linear one by a second-order amount.
+
+    >>> v0, vf = exact_intercept([-1e-4, 0.0, 0.0], np.pi / 2)
+    >>> linear = intercept_velocity([-1e-4, 0.0, 0.0], np.pi / 2, 1.0)
+    >>> bool(1e-10 < np.abs(v0 - linear).max() < 1e-7)
+    True
+    >>> exact_intercept([-1e-4, 0.0, 0.0], np.pi / 2, max_iterations=0)
+    Traceback (most recent call last):
+    ...
+    ValueError: max_iterations must be an integer >= 1; got 0
+    """
+    r0 = vectors("r0", r0, dims=(3,))
+    if r0.ndim > 2:
+        raise ValueError(f"r0 must have shape (3,) or (m, 3); got shape {r0.shape}")
+    starts = np.atleast_2d(r0)
+    phi = finite("phi_star", phi_star)
+    if phi.ndim > 1 or phi.size not in (1, starts.shape[0]) or (phi <= 0).any():
+        raise ValueError(
+            f"phi_star must be a positive scalar or one angle > 0 per start; got {phi_star!r}"
+        )
+    phi = np.broadcast_to(phi, starts.shape[:1])
+    miss = float(positive("miss", miss))
+    if not isinstance(max_iterations, (int, np.integer)) or max_iterations < 1:
+        raise ValueError(f"max_iterations must be an integer >= 1; got {max_iterations!r}")
+    v0 = intercept_velocity(starts, phi, 1.0)
+    jacobians = rm.cw_state_transition(1.0, phi)[..., :3, 3:]
+    times, sample = np.unique(phi, return_inverse=True)
+    rows = np.arange(starts.shape[0])
+    for _ in range(max_iterations):
+        path = rm.exact_relative_motion(
+            np.concatenate([starts, v0], -1),
+            np.concatenate([[0.0], times]),
+            1.0,
+            1.0,
+            rtol=1e-13,
+            atol=1e-13,
+        )
+        end = path[1 + sample.ravel(), rows]
+        worst = float(np.abs(end[:, :3]).max())
+        if worst <= miss:
+            return v0.reshape(r0.shape), end[:, 3:].reshape(r0.shape)
+        v0 = v0 - np.linalg.solve(jacobians, end[:, :3, None])[..., 0]
+    raise ValueError(
+        f"the exact intercept did not converge: miss {worst:.2e} > {miss:.2e} after "
+        f"{max_iterations} integrations (separation {np.abs(starts).max():.2e})"
     )

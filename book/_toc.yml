@@ -6,8 +6,10 @@ parts:
       - file: culp/index
         sections:
           - file: culp/01-introduction
+          - file: culp/01c-configuration-space
           - file: culp/02a-general-approach
           - file: culp/02b-metric-body
+          - file: culp/02b-improved-metric-body
           - file: culp/02c-tangent-planes
           - file: culp/02d-bitangents
           - file: culp/02f-variation-of-elements
@@ -23,7 +25,9 @@ parts:
           - file: eades/02a-relative-motion-ellipse
           - file: eades/02b-shell-coordinates
           - file: eades/03a-ejected-objects
+          - file: eades/03a2-ejected-examples
           - file: eades/03b-intercept-rendezvous
+          - file: eades/03c-small-arc-intercept
           - file: eades/04-second-order
           - file: eades/05a-thrusting-intercept
           - file: eades/05b-thrusting-ejected
@@ -34,6 +38,7 @@ parts:
           - file: eades/B6-linear-solution
           - file: eades/C-line-of-sight
           - file: eades/D-thrusting
+          - file: eades/D6-intercept-thrust
           - file: eades/E-second-order
           - file: eades/E5-second-order-solution
   - caption: Verification

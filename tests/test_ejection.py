@@ -9,12 +9,12 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import sympy as sp  # noqa: E402
 
-from hodolib.edition.drawing_eades import (  # noqa: E402
+from hodolib.edition.figure_layout import layout_problems, layout_report  # noqa: E402
+from hodolib.edition.trace_figures import (  # noqa: E402
     draw_exact_trace,
     draw_trace,
     label_pending,
 )
-from hodolib.edition.figure_layout import layout_problems, layout_report  # noqa: E402
 from hodolib.numerics.lambdified import lambdify_states  # noqa: E402
 from hodolib.relative import ejection as ej  # noqa: E402
 from hodolib.relative import motion as rm  # noqa: E402

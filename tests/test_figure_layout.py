@@ -21,61 +21,8 @@ from hodolib.edition.figure_layout import layout_problems, layout_report  # noqa
 
 FIGURES = sorted((ROOT / "figures").rglob("*.png"))
 
-# Figures whose layout report still names problems, each to be redrawn with the primitives
-# of hodolib.edition.drawing. The mark is strict: a figure that comes out clean fails here
-# until it is taken off this list, so the list can only shrink.
-AWAITING_REDRAW = frozenset(
-    {
-        "culp/fig-1.png",
-        "culp/fig-12.png",
-        "culp/fig-17a.png",
-        "culp/fig-17b.png",
-        "culp/fig-17c.png",
-        "culp/fig-17d.png",
-        "culp/fig-17e.png",
-        "culp/fig-17f.png",
-        "culp/fig-17g.png",
-        "culp/fig-17h.png",
-        "culp/fig-17i.png",
-        "culp/fig-18.png",
-        "culp/fig-18a.png",
-        "culp/fig-18b.png",
-        "culp/fig-18c.png",
-        "culp/fig-18d.png",
-        "culp/fig-18e.png",
-        "culp/fig-18f.png",
-        "culp/fig-18g.png",
-        "culp/fig-18h.png",
-        "culp/fig-18i.png",
-        "culp/fig-18j.png",
-        "culp/fig-19.png",
-        "culp/fig-20.png",
-        "culp/fig-21.png",
-        "culp/fig-3.png",
-        "culp/fig-4.png",
-        "eades/fig-III.1.png",
-        "eades/fig-III.2.png",
-        "eades/fig-III.3.png",
-        "eades/fig-III.4a.png",
-        "eades/fig-III.4b.png",
-        "eades/fig-III.5a.png",
-        "eades/fig-III.5b.png",
-        "eades/fig-III.6.png",
-        "eades/fig-V.1.png",
-    }
-)
 
-
-def _case(png):
-    name = png.relative_to(ROOT / "figures").as_posix()
-    if name in AWAITING_REDRAW:
-        return pytest.param(
-            png, id=name, marks=pytest.mark.xfail(strict=True, reason="awaiting its redraw")
-        )
-    return pytest.param(png, id=name)
-
-
-@pytest.mark.parametrize("png", [_case(p) for p in FIGURES])
+@pytest.mark.parametrize("png", FIGURES, ids=lambda p: p.relative_to(ROOT / "figures").as_posix())
 def test_figure_reads_cleanly(png):
     layout = png.with_suffix(".layout.json")
     assert layout.exists(), f"{layout.name} is missing: run `make figures` and commit it"

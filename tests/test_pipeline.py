@@ -31,7 +31,9 @@ import sympy as sp
 from hodolib.edition import verify as V
 x = sp.symbols("x", positive=True)
 V.transcribe("culp:eq:2", sp.Eq(x, x), definition=True)
-V.check("culp:eq:2", [1.0], [{reference}], rtol=1e-12, against="a stand-in computation")
+V.check(
+    "culp:eq:2", [1.0], [{reference}], rtol=1e-12, against="a stand-in", kind="construction"
+)
 ```
 """
 

@@ -8,8 +8,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from hodolib.edition.drawing_eades import phi_ticks, pi_label
 from hodolib.edition.figure_layout import layout_problems, layout_report
+from hodolib.edition.trace_figures import phi_ticks, pi_label
 
 
 @pytest.mark.parametrize(

@@ -1,5 +1,7 @@
 """The verification API: every layer raises when it fails and records when it passes."""
 
+import functools
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -7,6 +9,12 @@ import sympy as sp
 from hodolib.edition import verify as V
 
 x, y = sp.symbols("x y", positive=True)
+
+# The layers under test, with the classification every call must carry (tested below).
+check = functools.partial(V.check, kind="integration")
+claim = functools.partial(V.claim, kind="construction")
+erratum = functools.partial(V.erratum, origin="misprint or OCR", effect="changed result")
+claim_erratum = functools.partial(V.claim_erratum, origin="author", kind="construction")
 
 
 def last():
@@ -47,12 +55,12 @@ def test_derive_uses_substitutions_on_both_forms():
 
 def test_erratum_needs_a_real_difference_and_a_correct_correction():
     with pytest.raises(V.VerificationError, match="no erratum"):
-        V.erratum("culp:eq:11", printed=x, corrected=x, derived=x, what="-", demonstration="-")
+        erratum("culp:eq:11", printed=x, corrected=x, derived=x, what="-", demonstration="-")
     with pytest.raises(V.VerificationError, match="corrected form is not"):
-        V.erratum(
+        erratum(
             "culp:eq:11", printed=x, corrected=2 * x, derived=3 * x, what="-", demonstration="-"
         )
-    V.erratum(
+    erratum(
         "culp:eq:11",
         printed=x / y,
         corrected=x * y,
@@ -65,28 +73,28 @@ def test_erratum_needs_a_real_difference_and_a_correct_correction():
 
 
 def test_check_tolerances_are_enforced():
-    V.check("culp:eq:6", [1.0, 2.0], [1.0 + 1e-11, 2.0], rtol=1e-9, against="reference")
+    check("culp:eq:6", [1.0, 2.0], [1.0 + 1e-11, 2.0], rtol=1e-9, against="reference")
     assert last()["max_abs_error"] == pytest.approx(1e-11, rel=1e-3)
     assert last()["headroom"] == pytest.approx(100, rel=1e-3)
     with pytest.raises(V.VerificationError, match="1 of 2 values out of tolerance"):
-        V.check("culp:eq:6", [1.0, 2.0], [1.0 + 1e-8, 2.0], rtol=1e-9, against="reference")
+        check("culp:eq:6", [1.0, 2.0], [1.0 + 1e-8, 2.0], rtol=1e-9, against="reference")
 
 
 def test_check_refuses_what_cannot_be_compared():
     with pytest.raises(V.VerificationError, match="shapes differ"):
-        V.check("culp:eq:6", [1.0, 2.0], [1.0], rtol=1e-9, against="reference")
+        check("culp:eq:6", [1.0, 2.0], [1.0], rtol=1e-9, against="reference")
     with pytest.raises(V.VerificationError, match="non-finite"):
-        V.check("culp:eq:6", [np.nan], [1.0], rtol=1e-9, against="reference")
+        check("culp:eq:6", [np.nan], [1.0], rtol=1e-9, against="reference")
     with pytest.raises(V.VerificationError, match="empty"):
-        V.check("culp:eq:6", [], [], rtol=1e-9, against="reference")
+        check("culp:eq:6", [], [], rtol=1e-9, against="reference")
 
 
 def test_claim_needs_booleans_all_true():
-    V.claim("culp:sec:I.c", np.array([True, True]), statement="s", how="h")
+    claim("culp:sec:I.c", np.array([True, True]), statement="s", how="h")
     with pytest.raises(V.VerificationError, match="1 of 3 cases"):
-        V.claim("culp:sec:I.c", [True, False, True], statement="s", how="h")
+        claim("culp:sec:I.c", [True, False, True], statement="s", how="h")
     with pytest.raises(V.VerificationError, match="booleans"):
-        V.claim("culp:sec:I.c", [1.0], statement="s", how="h")
+        claim("culp:sec:I.c", [1.0], statement="s", how="h")
 
 
 def test_figure_only_for_figure_items(tmp_path, monkeypatch):
@@ -106,21 +114,19 @@ def test_figure_only_for_figure_items(tmp_path, monkeypatch):
 def test_claim_erratum_needs_a_failing_printed_claim_and_a_holding_correction():
     kw = dict(printed="p", corrected="c", what="w", demonstration="d")
     with pytest.raises(V.VerificationError, match="no erratum"):
-        V.claim_erratum("culp:sec:II.b", printed_holds=[True], corrected_holds=[True], **kw)
+        claim_erratum("culp:sec:II.b", printed_holds=[True], corrected_holds=[True], **kw)
     with pytest.raises(V.VerificationError, match="corrected claim fails in 1 of 2"):
-        V.claim_erratum(
+        claim_erratum(
             "culp:sec:II.b", printed_holds=[False, True], corrected_holds=[True, False], **kw
         )
-    V.claim_erratum(
-        "culp:sec:II.b", printed_holds=[False, True], corrected_holds=[True, True], **kw
-    )
+    claim_erratum("culp:sec:II.b", printed_holds=[False, True], corrected_holds=[True, True], **kw)
     assert [r["layer"] for r in V.RECORDS[-2:]] == ["erratum", "checked"]
 
 
 def test_low_headroom_fails_unless_explained():
     with pytest.raises(V.VerificationError, match="headroom 2 .* below 10"):
-        V.check("culp:eq:6", [1.0], [1.0 + 5e-10], rtol=1e-9, against="reference")
-    V.check(
+        check("culp:eq:6", [1.0], [1.0 + 5e-10], rtol=1e-9, against="reference")
+    check(
         "culp:eq:6",
         [1.0],
         [1.0 + 5e-10],
@@ -130,20 +136,20 @@ def test_low_headroom_fails_unless_explained():
     )
     assert last()["headroom"] == pytest.approx(2, rel=1e-3)
     assert last()["headroom_reason"].startswith("the reference")
-    V.check("culp:eq:6", [1.0], [1.0], rtol=1e-9, against="reference")
+    check("culp:eq:6", [1.0], [1.0], rtol=1e-9, against="reference")
     assert last()["headroom"] is None  # exact agreement
 
 
 def test_claim_bounds_record_measured_value_and_headroom():
-    V.claim("culp:sec:I.c", [True], statement="s", how="h", bounds={"r": ([1e-13, 2e-13], 1e-11)})
+    claim("culp:sec:I.c", [True], statement="s", how="h", bounds={"r": ([1e-13, 2e-13], 1e-11)})
     (b,) = last()["bounds"]
     assert (b["measured"], b["bound"], b["headroom"]) == pytest.approx((2e-13, 1e-11, 50))
     with pytest.raises(V.VerificationError, match="breaks the bound"):
-        V.claim("culp:sec:I.c", statement="s", how="h", bounds={"r": (2.0, 1.0)})
+        claim("culp:sec:I.c", statement="s", how="h", bounds={"r": (2.0, 1.0)})
     with pytest.raises(V.VerificationError, match="breaks the bound >="):
-        V.claim("culp:sec:I.c", statement="s", how="h", bounds={"depth": (0.5, ">=", 1.0)})
+        claim("culp:sec:I.c", statement="s", how="h", bounds={"depth": (0.5, ">=", 1.0)})
     with pytest.raises(V.VerificationError, match="headroom 3"):
-        V.claim("culp:sec:I.c", statement="s", how="h", bounds={"depth": (3.0, ">=", 1.0)})
+        claim("culp:sec:I.c", statement="s", how="h", bounds={"depth": (3.0, ">=", 1.0)})
 
 
 def test_derive_refuses_a_comparison_that_cannot_fail():
@@ -175,3 +181,28 @@ def test_a_mutant_changes_the_printed_form_on_either_side():
     printed = sp.Eq(y, 2 * x)
     assert V.mutant(printed) == sp.Eq(y, sp.Rational(16, 7) * x)
     assert V.mutant(printed, side="lhs") == sp.Eq(sp.Rational(8, 7) * y, 2 * x)
+
+
+def test_every_check_says_its_kind_and_every_erratum_its_origin_and_effect():
+    with pytest.raises(V.VerificationError, match="kind must be one of"):
+        V.check("culp:eq:6", [1.0], [1.0], rtol=1e-9, against="reference")
+    with pytest.raises(V.VerificationError, match="kind must be one of"):
+        V.claim("culp:sec:I.c", [True], statement="s", how="h")
+    with pytest.raises(V.VerificationError, match="kind must be one of"):
+        V.claim("culp:sec:I.c", [True], statement="s", how="h", kind="a hunch")
+    args = dict(printed=x / y, corrected=x * y, derived=y * x, what="-", demonstration="-")
+    with pytest.raises(V.VerificationError, match="origin must be one of"):
+        V.erratum("culp:eq:11", effect="changed result", **args)
+    with pytest.raises(V.VerificationError, match="effect must be one of"):
+        V.erratum("culp:eq:11", origin="author", **args)
+    with pytest.raises(V.VerificationError, match="origin must be one of"):
+        V.claim_erratum(
+            "culp:sec:II.b",
+            printed="p",
+            corrected="c",
+            what="w",
+            demonstration="d",
+            printed_holds=[False],
+            corrected_holds=[True],
+            kind="construction",
+        )

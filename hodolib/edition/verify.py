@@ -389,7 +389,7 @@ def erratum(
     >>> import sympy as sp
     >>> x = sp.symbols("x", positive=True)
     >>> erratum("culp:eq:5", printed=2*x, corrected=x + x, derived=2*x,
-    ...         what="none", demonstration="none")
+    ...         what="none", demonstration="none", origin="author", effect="changed result")
     Traceback (most recent call last):
     ...
     hodolib.edition.verify.VerificationError: culp:eq:5: the printed form equals the derived ...
@@ -493,17 +493,22 @@ def check(
     Examples
     --------
     >>> check("culp:eq:4", [1.0, 2.0], [1.0, 2.0 + 1e-12], rtol=1e-10,
-    ...       against="an example")
+    ...       against="an example", kind="integration")
     >>> RECORDS[-1]["headroom"] > 10
     True
-    >>> check("culp:eq:4", [1.0], [1.1], rtol=1e-3, against="an example")
+    >>> check("culp:eq:4", [1.0], [1.1], rtol=1e-3, against="an example", kind="integration")
     Traceback (most recent call last):
     ...
     hodolib.edition.verify.VerificationError: culp:eq:4: check against an example failed: ...
-    >>> check("culp:eq:4", [1.0], [1.0 + 5e-4], rtol=1e-3, against="an example")
+    >>> check("culp:eq:4", [1.0], [1.0 + 5e-4], rtol=1e-3, against="an example",
+    ...       kind="integration")
     Traceback (most recent call last):
     ...
     hodolib.edition.verify.VerificationError: culp:eq:4: headroom 2 (bound / error) is below 10 ...
+    >>> check("culp:eq:4", [1.0], [1.0], rtol=1e-3, against="an example")
+    Traceback (most recent call last):
+    ...
+    hodolib.edition.verify.VerificationError: culp:eq:4: kind must be one of ...
     """
     catalogue_item(item_id)
     _reference_kind(item_id, kind)
@@ -594,10 +599,11 @@ def check_order(
     --------
     >>> h = np.array([1e-2, 5e-3, 2.5e-3])
     >>> orders = check_order("culp:eq:4", 3 * h**2 + h**3, h, expected=2, within=0.05,
-    ...                      against="a second-order error")
+    ...                      against="a second-order error", kind="finite differences")
     >>> [round(p, 3) for p in RECORDS[-1]["orders"]]
     [2.002, 2.001]
-    >>> check_order("culp:eq:4", 3 * h, h, expected=2, within=0.05, against="first order")
+    >>> check_order("culp:eq:4", 3 * h, h, expected=2, within=0.05, against="first order",
+    ...             kind="finite differences")
     Traceback (most recent call last):
     ...
     hodolib.edition.verify.VerificationError: culp:eq:4: observed orders 1 to 1, not within ...
@@ -684,8 +690,10 @@ def check_no_order_part(
     --------
     >>> d = np.array([1e-3, 5e-4, 2.5e-4])
     >>> second = np.stack([4 * d**2 - d**3, -2 * d**2], axis=1)
-    >>> check_no_order_part("culp:eq:4", second, d, against="a second-order error")
-    >>> check_no_order_part("culp:eq:4", second + 1e-2 * d[:, None], d, against="first")
+    >>> check_no_order_part("culp:eq:4", second, d, against="a second-order error",
+    ...                     kind="integration")
+    >>> check_no_order_part("culp:eq:4", second + 1e-2 * d[:, None], d, against="first",
+    ...                     kind="integration")
     Traceback (most recent call last):
     ...
     hodolib.edition.verify.VerificationError: culp:eq:4: check against first: ...
@@ -745,20 +753,22 @@ def claim(item_id, holds=(), *, statement, how, kind=None, bounds=None, headroom
 
     Examples
     --------
-    >>> claim("culp:sec:I.c", [True, True], statement="a claim", how="an example")
-    >>> claim("culp:sec:I.c", [True, False], statement="a claim", how="an example")
+    >>> claim("culp:sec:I.c", [True, True], statement="a claim", how="an example",
+    ...       kind="construction")
+    >>> claim("culp:sec:I.c", [True, False], statement="a claim", how="an example",
+    ...       kind="construction")
     Traceback (most recent call last):
     ...
     hodolib.edition.verify.VerificationError: culp:sec:I.c: claim fails in 1 of 2 cases: a claim
-    >>> claim("culp:sec:I.c", statement="a claim", how="an example",
+    >>> claim("culp:sec:I.c", statement="a claim", how="an example", kind="construction",
     ...       bounds={"residual": ([1e-14, -3e-14], 1e-12), "depth": (0.5, ">=", 1e-3)})
     >>> [round(b["headroom"], 1) for b in RECORDS[-1]["bounds"]]
     [33.3, 500.0]
-    >>> claim("culp:sec:I.c", statement="a claim", how="an example",
+    >>> claim("culp:sec:I.c", statement="a claim", how="an example", kind="construction",
     ...       bounds={"exact": (0.0, 1e-12), "residual": (1e-14, 1e-12)})
     >>> RECORDS[-1]["headroom"]
     100.0
-    >>> claim("culp:sec:I.c", statement="a claim", how="an example",
+    >>> claim("culp:sec:I.c", statement="a claim", how="an example", kind="construction",
     ...       bounds={"residual": (1e-4, 1.5e-4)})
     Traceback (most recent call last):
     ...
@@ -840,9 +850,10 @@ def claim_erratum(
     >>> claim_erratum("culp:sec:II.b", printed="x < 1 for all cases",
     ...               corrected="x < 1 for e < 0.8", printed_holds=[True, False],
     ...               corrected_holds=[True, True], what="fails for e >= 0.8",
-    ...               demonstration="two cases")
+    ...               demonstration="two cases", origin="author", kind="construction")
     >>> claim_erratum("culp:sec:II.b", printed="p", corrected="c", printed_holds=[True],
-    ...               corrected_holds=[True], what="w", demonstration="d")
+    ...               corrected_holds=[True], what="w", demonstration="d", origin="author",
+    ...               kind="construction")
     Traceback (most recent call last):
     ...
     hodolib.edition.verify.VerificationError: culp:sec:II.b: the printed claim holds in every ...
@@ -1016,15 +1027,16 @@ def _repairs(item_id, repair):
 
 
 def _reference_kind(item_id, kind):
-    if kind is not None and kind not in REFERENCE_KINDS:
+    """Refuse a check that does not say what kind of reference it compares with."""
+    if kind not in REFERENCE_KINDS:
         raise VerificationError(f"{item_id}: kind must be one of {REFERENCE_KINDS}; got {kind!r}")
 
 
 def _classify(item_id, origin, effect, effects):
-    """Refuse an origin or effect of an erratum outside the book's classes."""
-    if origin is not None and origin not in ORIGINS:
+    """Refuse an erratum without an origin and an effect of the book's classes."""
+    if origin not in ORIGINS:
         raise VerificationError(f"{item_id}: origin must be one of {ORIGINS}; got {origin!r}")
-    if effect is not None and effect not in effects:
+    if effect not in effects:
         raise VerificationError(f"{item_id}: effect must be one of {effects}; got {effect!r}")
 
 
@@ -1226,7 +1238,8 @@ def _cannot_tell_apart(a, b, equation=False, tries=12):
             continue
         scale = abs(va) + abs(vb) + 1e-300
         if abs(va - vb) > 1e-9 * scale:
-            if not equation or abs(vb) < 1e-12 * scale:
+            # residuals are the same equation only if proportional by a nonzero constant
+            if not equation or min(abs(va), abs(vb)) < 1e-12 * scale:
                 return False
             ratios.append(va / vb)
             if len(ratios) > 1 and abs(ratios[-1] - ratios[0]) > 1e-9 * abs(ratios[0]):

@@ -19,6 +19,7 @@ import jupytext
 from nbclient import NotebookClient
 from nbclient.exceptions import CellExecutionError
 
+from hodolib.edition.execute import isolated_kernel
 from hodolib.edition.verify import RECORD_MIME
 
 
@@ -36,16 +37,17 @@ def records(nb):
 def run(path, timeout):
     """Execute one chapter; return (seconds, records, error message or None)."""
     nb = jupytext.read(path)
-    client = NotebookClient(
-        nb, timeout=timeout, kernel_name="python3", resources={"metadata": {"path": path.parent}}
-    )
     start = time.perf_counter()
     error = None
-    try:
-        client.execute()
-    except CellExecutionError as exc:
-        # the traceback without its colours, from the cell's source on
-        error = re.sub(r"\x1b\[[0-9;]*m", "", str(exc))
+    with isolated_kernel() as kernel:
+        client = NotebookClient(
+            nb, km=kernel, timeout=timeout, resources={"metadata": {"path": path.parent}}
+        )
+        try:
+            client.execute()
+        except CellExecutionError as exc:
+            # the traceback without its colours, from the cell's source on
+            error = re.sub(r"\x1b\[[0-9;]*m", "", str(exc))
     return time.perf_counter() - start, records(nb), error
 
 

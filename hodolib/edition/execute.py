@@ -20,10 +20,12 @@ time under another numeric environment (``make second-env``).
 """
 
 import argparse
+import contextlib
 import json
 import os
 import re
 import sys
+import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
@@ -80,14 +82,42 @@ def read_chapter(path):
     )
 
 
+@contextlib.contextmanager
+def isolated_kernel():
+    """A Python kernel's manager on Unix sockets in a folder of its own, stopped on exit.
+
+    Kernels started at the same moment on TCP can draw the same free port (each probes one
+    and releases it before the kernel binds it), and one of them then dies before it
+    replies. Sockets in a folder of the kernel's own cannot collide.
+    """
+    from jupyter_client.manager import KernelManager
+
+    with tempfile.TemporaryDirectory(prefix="hodolib-kernel-") as sockets:
+        kernel = KernelManager(
+            kernel_name="python3", transport="ipc", ip=os.path.join(sockets, "kernel")
+        )
+        try:
+            yield kernel
+        finally:
+            # a kernel handed to an executor is the caller's to stop
+            if kernel.has_kernel:
+                kernel.shutdown_kernel(now=True)
+
+
 def _execute(path, timeout):
     """Worker: execute one chapter; (path, notebook or None, seconds, error text)."""
     from jupyter_cache.executors.utils import single_nb_execution
 
     nb = read_chapter(path)
-    result = single_nb_execution(
-        nb, cwd=str(path.parent), timeout=timeout, allow_errors=False, meta_override=True
-    )
+    with isolated_kernel() as kernel:
+        result = single_nb_execution(
+            nb,
+            cwd=str(path.parent),
+            timeout=timeout,
+            allow_errors=False,
+            meta_override=True,
+            km=kernel,
+        )
     if result.err is not None:
         return path, None, result.time, re.sub(r"\x1b\[[0-9;]*m", "", result.exc_string)
     return path, nb, result.time, None

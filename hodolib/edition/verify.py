@@ -187,6 +187,23 @@ def mutant(expr, side="rhs"):
     return _perturbed(sp.sympify(expr), None)
 
 
+def with_term(label, variable, equations):
+    """Equations preceded by the coefficient of ``variable`` in the first one's right side.
+
+    An erratum that lies in one term of a long equation shows that term on its own, as
+    an equation ``label = coefficient``, first; it is also the part where a numerical
+    witness of the difference is sought first.
+
+    Examples
+    --------
+    >>> t, a = sp.symbols("t a")
+    >>> with_term("coefficient of t^2", t**2, [sp.Eq(sp.Symbol("y"), a * t**2 / 2 + t)])
+    [Eq(coefficient of t^2, a/2), Eq(y, a*t**2/2 + t)]
+    """
+    first = sp.expand(equations[0].rhs)
+    return [sp.Eq(sp.Symbol(label), first.coeff(variable))] + list(equations)
+
+
 def _perturbed(e, other):
     if e != 0 and other != 0:
         return e * sp.Rational(8, 7)

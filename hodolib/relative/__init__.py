@@ -11,6 +11,8 @@
 - :mod:`hodolib.relative.intercept` -- intercept and rendezvous;
 - :mod:`hodolib.relative.second_order` -- the second-order correction;
 - :mod:`hodolib.relative.thrusting` -- a particle under constant thrust;
+- :mod:`hodolib.relative.reference_cases` -- the unit states and thrusts, scaled to a
+  separation, that the thrusting checks share;
 - :mod:`hodolib.relative.symbolic` -- sympy helpers for the linearised equations: truncated
   series and closed-form solutions as functions.
 """

@@ -56,8 +56,8 @@ figures: book
 	@echo "Figures: $(abspath figures)"
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check hodolib tests scripts
-	$(VENV)/bin/ruff format --check hodolib tests scripts
+	$(VENV)/bin/ruff check hodolib tests scripts conftest.py
+	$(VENV)/bin/ruff format --check hodolib tests scripts conftest.py
 	$(PY) scripts/lint_chapters.py
 
 unit: $(STAMP)

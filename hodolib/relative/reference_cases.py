@@ -39,8 +39,10 @@ class ThrustingCases:
 
     Attributes
     ----------
-    mu, radius : float
-        Gravitational parameter (km³/s²) and target orbit radius (km).
+    mu : float
+        Gravitational parameter (km³/s²).
+    radius : float
+        Target orbit radius (km).
     separations : tuple of float
         The separations δ the checks use, halving so that an error's order can be read.
     revolutions : float

@@ -111,6 +111,8 @@ def test_random_impulses(e, theta, psi_star, fraction):
     """Any position and direction: the rate equations carry the orbit to the exact one."""
     low, high = ov.admissible_impulse(e, 2.0, theta, psi_star)
     du = fraction * float(high)
+    # through a circle the rate equations are singular (integrate_impulse refuses it)
+    assume(not ov.circularizes(e, 2.0, theta, psi_star, du))
     path = ov.impulse_exact(e, 2.0, theta, psi_star, np.linspace(0, du, 41))
     assume(path.e.min() > 0.01)  # a near pass through a circle is stiff in θ
     got = ov.integrate_impulse(e, 2.0, theta, psi_star, du)

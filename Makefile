@@ -19,7 +19,7 @@ help:
 	@echo "make lab      JupyterLab with jupytext: open a chapter's .md as a notebook"
 	@echo "make second-env  execute every chapter again under another numeric environment"
 	@echo "make mutate   the mutation test: misprinted transcriptions must fail their own items"
-	@echo "make mutate-sample  CI's sample of it: one item a chapter, drawn from the commit"
+	@echo "make mutate-sample  a sample of it: one item a chapter, drawn from the commit"
 	@echo "make bench    build and chapter timings"
 	@echo "make expect   raise tests/ledger_expected.json to the current ledger"
 	@echo "make clean    remove the build and the virtual environment"
@@ -107,7 +107,7 @@ MUTATE_ARGS ?= --per-chapter 5
 mutate: $(STAMP)
 	$(PY) scripts/mutate.py $(MUTATE_ARGS)
 
-# CI's sample: one item in every chapter, drawn from the commit tested.
+# A sample of one item in every chapter, drawn from the commit checked out.
 mutate-sample: $(STAMP)
 	$(PY) scripts/mutate.py --per-chapter 1 --seed-from-commit
 

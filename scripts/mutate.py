@@ -9,7 +9,7 @@ right or, for ``ID@lhs``, the left), as if the report had printed it so. The ite
 derivation or check must then fail, and the failure must name that item: a mutant that
 survives, or that is caught only by some later item, shows a layer that does not test what
 its name says. The items and sides are drawn anew on each run (the seed is printed, so that
-a run can be repeated), or from the commit checked out (``--seed-from-commit``, as CI does:
+a run can be repeated), or from the commit checked out (``--seed-from-commit``:
 each commit draws its own sample, and the same sample every time it is tested). The share
 of mutants killed and every survivor are printed and written to
 ``book/_build/mutation.json``. The exit status is 1 if any mutant survived.

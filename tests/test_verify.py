@@ -171,6 +171,19 @@ def test_equations_compare_as_equations():
         V.derive("culp:eq:3", sp.Le(x, y), sp.Le(x, y + 0), how="an inequality")
 
 
+def test_derive_refutes_differing_forms_by_numbers_before_any_proof():
+    # a wrong printed form of this kind is where the symbolic attempts are slowest
+    e, th = sp.symbols("e theta", positive=True)
+    s2 = sp.sqrt(1 - e**2)
+    form = 2 * sp.atan(s2 / (1 + e) * sp.cos(th) / (1 - e * sp.sin(th))) + e * s2 * sp.sin(th)
+    with pytest.raises(V.VerificationError, match="every sampled point"):
+        V.derive("culp:eq:7", form, sp.Rational(8, 7) * form, how="a misprint")
+    with pytest.raises(V.VerificationError, match="no constant ratio"):
+        V.derive("culp:eq:7", sp.Eq(y, form), sp.Eq(y, 2 * form), how="a misprint")
+    # a result that holds on part of the sampled box only is left to the proof
+    assert V._refuted_numerically(sp.sqrt((x - y) ** 2), x - y) is None
+
+
 def test_inequalities_are_proven_as_inequalities():
     V.derive_inequality("culp:eq:3", sp.Ge(x**2 + y**2, 2 * x * y), gap=(x - y) ** 2, how="square")
     with pytest.raises(V.VerificationError, match="do not show the gap"):

@@ -280,6 +280,15 @@ def derive(item_id, derived, printed, *, how, subs=None, restatement=False):
     ]
     pairs = _pairs(item_id, derived, printed, subs)
     for k, (d, p, equation) in enumerate(pairs):
+        # Numbers first: a proof attempt on forms that differ is slow exactly then.
+        values = _refuted_numerically(d, p, equation)
+        if values:
+            raise VerificationError(
+                f"{item_id}: could not prove derived == printed; part {k}: they differ at "
+                "every sampled point"
+                + (" (as equations: no constant ratio)" if equation else "")
+                + f", e.g. derived {values[0][0]:.6g}, printed {values[0][1]:.6g}"
+            )
         if not _proven_same(d, p, equation):
             raise VerificationError(
                 f"{item_id}: could not prove derived == printed; part {k}: "
@@ -1272,9 +1281,8 @@ def _proven_same(a, b, equation=False):
     return bool(ratio.is_number and ratio != 0 and ratio.is_finite)
 
 
-def _cannot_tell_apart(a, b, equation=False, tries=12):
-    """True when a and b agree (or, as equations' residuals, are proportional) at every
-    sampled point, or sympy proves them the same: a comparison of them could not fail."""
+def _sampled_values(a, b, tries=12):
+    """The values of a and b at sampled points (finite ones only), as complex pairs."""
     # A derivative of an unknown function is a value of its own at a point: a symbol in
     # its place (and in the function's), so that numpy can evaluate the rest.
     unknown = sorted(
@@ -1292,9 +1300,9 @@ def _cannot_tell_apart(a, b, equation=False, tries=12):
     try:
         f = sp.lambdify(symbols, [na, nb], modules="numpy", dummify=True)
     except Exception:  # a function numpy cannot print
-        return _proven_same(a, b, equation)
+        return None
     rng = random.Random(7)
-    ratios = []
+    values = []
     for _ in range(tries):
         point = [rng.uniform(0.1, 0.9) for _ in symbols]
         with np.errstate(all="ignore"):
@@ -1308,8 +1316,46 @@ def _cannot_tell_apart(a, b, equation=False, tries=12):
                     continue
             except (ValueError, ZeroDivisionError):
                 continue
-        if not (np.isfinite(va) and np.isfinite(vb)):
-            continue
+        if np.isfinite(va) and np.isfinite(vb):
+            values.append((va, vb))
+    return values
+
+
+def _refuted_numerically(a, b, equation=False):
+    """The sampled values when a and b (or, as equations' residuals, their ratio) disagree
+    at every sampled point, None otherwise: no proof can make them the same, whatever the
+    domain of the symbols.
+
+    The test asks for disagreement at every point, not at one, so that a result that holds
+    only on part of the sampled box (through assumptions on its symbols) is still left to
+    the proof.
+    """
+    values = _sampled_values(a, b)
+    if not values or len(values) < 3:
+        return None
+    if not equation:
+        apart = all(abs(va - vb) > 1e-9 * (abs(va) + abs(vb) + 1e-300) for va, vb in values)
+        return values if apart else None
+    ratios = [va / vb for va, vb in values if abs(vb) > 1e-12 * (abs(va) + abs(vb) + 1e-300)]
+    if len(ratios) < 3:
+        return None
+    # the residuals of one equation are proportional: two points with one ratio
+    apart = all(
+        abs(ratios[i] - ratios[j]) > 1e-9 * (abs(ratios[i]) + abs(ratios[j]))
+        for i in range(len(ratios))
+        for j in range(i)
+    )
+    return values if apart else None
+
+
+def _cannot_tell_apart(a, b, equation=False, tries=12):
+    """True when a and b agree (or, as equations' residuals, are proportional) at every
+    sampled point, or sympy proves them the same: a comparison of them could not fail."""
+    values = _sampled_values(a, b, tries)
+    if values is None:
+        return _proven_same(a, b, equation)
+    ratios = []
+    for va, vb in values:
         scale = abs(va) + abs(vb) + 1e-300
         if abs(va - vb) > 1e-9 * scale:
             # residuals are the same equation only if proportional by a nonzero constant

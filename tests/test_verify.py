@@ -182,6 +182,11 @@ def test_derive_refutes_differing_forms_by_numbers_before_any_proof():
         V.derive("culp:eq:7", sp.Eq(y, form), sp.Eq(y, 2 * form), how="a misprint")
     # a result that holds on part of the sampled box only is left to the proof
     assert V._refuted_numerically(sp.sqrt((x - y) ** 2), x - y) is None
+    # so is one with an unevaluated derivative of a composite form
+    f, g = sp.Function("f")(x), sp.Function("g")(x)
+    product_rule = f.diff(x) * g + f * g.diff(x)
+    assert V._refuted_numerically(sp.Derivative(f * g, x), product_rule) is None
+    V.derive("culp:eq:7", product_rule, sp.Derivative(f * g, x), how="the product rule")
 
 
 def test_inequalities_are_proven_as_inequalities():

@@ -1330,6 +1330,13 @@ def _refuted_numerically(a, b, equation=False):
     only on part of the sampled box (through assumptions on its symbols) is still left to
     the proof.
     """
+    # A derivative of a composite form (d/dt of r^2 phi', unevaluated) stands for a value
+    # its parts determine; the stand-ins below would make it independent of them.
+    if any(
+        not isinstance(d.expr, AppliedUndef)
+        for d in a.atoms(sp.Derivative) | b.atoms(sp.Derivative)
+    ):
+        return None
     values = _sampled_values(a, b)
     if not values or len(values) < 3:
         return None

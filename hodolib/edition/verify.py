@@ -1340,6 +1340,10 @@ def _refuted_numerically(a, b, equation=False):
     values = _sampled_values(a, b)
     if not values or len(values) < 3:
         return None
+    # Both at the level of rounding at a point (an equation that holds there identically,
+    # its residuals noise): that point cannot tell them apart, so the proof decides.
+    if any(max(abs(va), abs(vb)) < 1e-10 for va, vb in values):
+        return None
     if not equation:
         apart = all(abs(va - vb) > 1e-9 * (abs(va) + abs(vb) + 1e-300) for va, vb in values)
         return values if apart else None

@@ -76,6 +76,7 @@ sphinx:
     nitpick_ignore_regex:
       - ["py:(class|func|data|mod)", "(numpy|scipy|matplotlib|mpl_toolkits)\\..*"]
       - [py:class, "ndarray|array_like|callable|optional"]
+      - ["py:class", "(sympy\\..*|Symbol|Expr)"]
     bibtex_reference_style: author_year
     suppress_warnings: ["mystnb.unknown_mime_type"]
 

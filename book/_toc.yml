@@ -56,6 +56,16 @@ parts:
         sections:
           - file: altman/01a-ballistic-hodograph
           - file: altman/01b-velocity-hodograph
+          - file: altman/01c-acceleration-hodograph
+          - file: altman/01c2-acceleration-hodograph-cartesian
+          - file: altman/01d-powered-flight
+          - file: altman/01e-impulsive-thrust
+          - file: altman/01f-osculating-hodographs
+          - file: altman/01g-powered-hodographs
+          - file: altman/02a-variational-formulation
+          - file: altman/02b-extremal-conditions
+          - file: altman/03-genesis
+          - file: altman/03b-time-and-mass-loci
   - caption: Verification
     chapters:
       - file: verification

@@ -7,6 +7,8 @@
 - :mod:`hodolib.numerics.harmonic_analysis` -- periodic means, Fourier coefficients,
   forced oscillators;
 - :mod:`hodolib.numerics.linear_systems` -- responses of linear systems to constant input;
+- :mod:`hodolib.numerics.plane_curves` -- arc length, tangent angle, curvature, Frenet
+  frame and osculating circle of plane curves;
 - :mod:`hodolib.numerics.polylines` -- self-crossings of computed curves;
 - :mod:`hodolib.numerics.traces` -- least-squares fits of computed traces;
 - :mod:`hodolib.numerics.certificates` -- certificates of tangency and convexity.

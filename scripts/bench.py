@@ -4,8 +4,9 @@ Builds a copy of the book in a temporary folder (the real build is left alone) a
 the clean build time, the no-change rebuild time, the time to rebuild after one chapter's
 code changed, each chapter's execution time, and the time the Culp Fig. 16-20 family took
 inside its chapter, against the project's targets; then times the propagation of 10^6
-relative states with the library against a plain-Python loop over the same states, and
-RELMOT's sample deck of H.3 (each iterated case, ICASE 4 and 5, and the whole deck).
+relative states with the library against a plain-Python loop over the same states, the
+integration of 10^4 powered trajectories together (Altman's P1 from points all round O1),
+and RELMOT's sample deck of H.3 (each iterated case, ICASE 4 and 5, and the whole deck).
 """
 
 import os
@@ -28,6 +29,7 @@ TARGETS = {
     "chapter execution": 60.0,
     "Culp Fig. 16-20 family": 30.0,
     "cw_propagate, 10^6 states": 0.5,
+    "powered flight, 10^4 trajectories": 5.0,
     "RELMOT iterated case": 1.0,
     "RELMOT sample deck": 5.0,
 }
@@ -88,6 +90,24 @@ def propagation(n_states=10**6, n_loop=10**5):
             one(*row, t)
         loop = min(loop, (time.perf_counter() - start) * n_states / n_loop)
     return vectorised, loop
+
+
+def powered_flights(n=10**4):
+    """Seconds to integrate n powered trajectories together (Altman's P1 from n points of
+    O1: thrust 0.01 at 0.3 rad, V_e = 1, 20 time units, DOP853 at the default 1e-12);
+    best of two."""
+    import numpy as np
+
+    from hodolib.hodograph import constant_angle, hodograph_state, integrate_cartesian
+
+    r0, v0 = hodograph_state(1.0, 0.5, 0.0, np.linspace(-np.pi, np.pi, n, endpoint=False))
+    program = constant_angle(0.01, 0.3, 1.0, 0.0, 20.0)
+    best = float("inf")
+    for _ in range(2):
+        start = time.perf_counter()
+        integrate_cartesian(r0, v0, 1.0, program, np.linspace(0.0, 20.0, 21))
+        best = min(best, time.perf_counter() - start)
+    return best
 
 
 def relmot_deck():
@@ -161,6 +181,7 @@ def main():
     measured = [("Culp Fig. 16-20 family", family)]
     vectorised, loop = propagation()
     measured += [("cw_propagate, 10^6 states", vectorised), ("plain-Python loop, 10^6", loop)]
+    measured.append(("powered flight, 10^4 trajectories", powered_flights()))
     iterated, deck = relmot_deck()
     measured += [("RELMOT iterated case", iterated), ("RELMOT sample deck", deck)]
     for name, seconds in measured:

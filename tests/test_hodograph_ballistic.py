@@ -17,6 +17,8 @@ from hodolib.hodograph import (
     hodograph_to_conic,
     inertial_hodograph_circle,
     inertial_velocity,
+    oriented_parameters,
+    oriented_state,
     polar_hodograph_circle,
     polar_unit_vectors,
     polar_velocity,
@@ -30,7 +32,7 @@ from hodolib.hodograph.reference_cases import (
     reference_orbit,
 )
 from hodolib.numerics.lambdified import equation_sides
-from hodolib.twobody.conics import propagate_kepler
+from hodolib.twobody.conics import elements_to_state, propagate_kepler
 from hodolib.twobody.integrator import integrate_two_body
 
 TAU = 2.0 * np.pi
@@ -273,3 +275,70 @@ def test_equation_sides_and_constants():
     assert vals["h"] == pytest.approx(3.0 * (1.5**2 - 1.0), rel=1e-12)
     with pytest.raises(ValueError, match="no measured value"):
         equation_sides(sp.Eq(y, x), {"y": 1.0})
+
+
+# ---------------------------------------------------------------------------
+# the orbit in space: the orientation angles of Figure 1-1
+
+ORIENTED = st.tuples(
+    st.floats(0.2, 3.0),  # C
+    st.floats(0.0, 2.5),  # R / C
+    st.floats(-7.0, 7.0),  # Psi
+    st.floats(-0.95, 0.95),  # phi, as a fraction of the asymptote angle
+    st.floats(0.0, np.pi),  # inclination
+    st.floats(-7.0, 7.0),  # node
+)
+
+
+def _asymptote_safe(C, ratio, fraction):
+    """A true anomaly inside the asymptotes of the orbit R = ratio C."""
+    limit = np.pi if ratio < 1.0 else np.arccos(-1.0 / ratio)
+    return fraction * limit
+
+
+@settings(max_examples=200, deadline=None)
+@given(ORIENTED)
+def test_oriented_state_is_the_classical_elements_state(case):
+    """The embedded planar state equals conics' perifocal-to-inertial rotation."""
+    C, ratio, Psi, fraction, inc, node = case
+    phi = _asymptote_safe(C, ratio, fraction)
+    r, v = oriented_state(C, ratio * C, Psi, phi, inc, node)
+    r_ref, v_ref = elements_to_state(1.0 / C**2, ratio, inc, node, Psi, phi)
+    assert np.allclose(r, r_ref, rtol=1e-12, atol=1e-12 * np.linalg.norm(r_ref))
+    assert np.allclose(v, v_ref, rtol=1e-12, atol=1e-12 * np.linalg.norm(v_ref))
+
+
+@settings(max_examples=200, deadline=None)
+@given(ORIENTED.filter(lambda c: 1e-3 < c[4] < np.pi - 1e-3 and c[1] > 1e-3))
+def test_oriented_parameters_invert_oriented_state(case):
+    """State and back: C, R, Psi, phi, inclination and node are recovered."""
+    C, ratio, Psi, fraction, inc, node = case
+    phi = _asymptote_safe(C, ratio, fraction)
+    op = oriented_parameters(*oriented_state(C, ratio * C, Psi, phi, inc, node))
+    assert np.isclose(op.planar.C, C, rtol=1e-11)
+    assert np.isclose(op.planar.R, ratio * C, rtol=1e-9, atol=1e-11)
+    assert abs(wrapped(op.planar.Psi - Psi)) < 1e-8 / ratio
+    assert abs(wrapped(op.planar.phi - phi)) < 1e-8 / ratio
+    assert np.isclose(op.inclination, inc, atol=1e-10)
+    assert abs(wrapped(op.node - node)) < 1e-9 / np.sin(inc)
+
+
+def test_oriented_parameters_equatorial_and_retrograde():
+    """An equatorial plane takes node 0; a retrograde one keeps its motion counterclockwise."""
+    r, v = oriented_state(1.0, 0.5, 0.7, 0.4, 0.0, 1.2)
+    op = oriented_parameters(r, v)
+    assert op.node == 0.0 and op.inclination == 0.0
+    assert np.isclose(wrapped(op.planar.nu - (0.7 + 0.4 + 1.2)), 0.0, atol=1e-12)
+    r, v = oriented_state(1.0, 0.5, 0.7, 0.4, 2.5, 1.2)
+    op = oriented_parameters(r, v)
+    assert np.isclose(op.inclination, 2.5) and np.isclose(op.node, 1.2)
+    assert np.isclose(op.planar.ell, 1.0)
+
+
+def test_oriented_bad_input_names_the_value():
+    with pytest.raises(ValueError, match="inclination must lie in"):
+        oriented_state(1.0, 0.5, 0.0, 0.0, -0.1, 0.0)
+    with pytest.raises(ValueError, match="collinear"):
+        oriented_parameters([1.0, 0.0, 0.0], [3.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="r must"):
+        oriented_parameters([1.0, 0.0], [0.0, 1.0])

@@ -171,6 +171,21 @@ def test_batch_equals_single():
     assert cart.r.shape == (4, 2, 2) and cart.m.shape == (4, 2)
 
 
+def test_blocks_equal_one_system():
+    """More trajectories than one block: each block's result is that of its members alone."""
+    n = 1024 + 3
+    phi0 = np.linspace(-2.0, 2.0, n)
+    r0, v0 = hodograph_state(1.0, 0.5, 0.0, phi0)
+    program = constant_angle(0.01, 0.3, 1.0, 0.0, 1.0)
+    t = np.array([0.0, 1.0])
+    many = integrate_cartesian(r0, v0, 1.0, program, t)
+    assert many.r.shape == (2, n, 2) and many.m.shape == (2, n)
+    for k in (0, 1023, 1024, n - 1):
+        one = integrate_cartesian(r0[k], v0[k], 1.0, program, t)
+        assert np.allclose(many.r[-1, k], one.r[-1], rtol=0, atol=1e-10)
+        assert np.allclose(many.v[-1, k], one.v[-1], rtol=0, atol=1e-10)
+
+
 def test_coast_is_kepler():
     period = 2 * np.pi * (4 / 3) ** 1.5
     f = integrate_hodographic(1.0, 0.5, 0.3, 0.0, 1.0, coast(), np.array([0.0, period / 2]))

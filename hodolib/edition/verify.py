@@ -188,6 +188,44 @@ def mutant(expr, side="rhs"):
     return _perturbed(sp.sympify(expr), None)
 
 
+def solved_for(eq, quantity):
+    """The value a printed equation gives its quantity, its left side included.
+
+    A check that evaluates only ``eq.rhs`` never sees the left side, so a misprinted
+    coefficient there would pass it. The left side must be ``quantity`` times a factor
+    free of it; the value is the right side over that factor.
+
+    Parameters
+    ----------
+    eq : sympy.Eq
+        A transcription whose left side is a multiple of ``quantity``.
+    quantity : sympy.Expr
+        A symbol, or a product such as ``3*x*z``.
+
+    Returns
+    -------
+    sympy.Expr
+
+    Examples
+    --------
+    >>> x, y, z = sp.symbols("x y z")
+    >>> solved_for(sp.Eq(y, 2 * x), y)
+    2*x
+    >>> solved_for(mutant(sp.Eq(y, 2 * x), side="lhs"), y)
+    7*x/4
+    >>> solved_for(sp.Eq(3 * y * z, x), y * z)
+    x/3
+    >>> solved_for(sp.Eq(y + z, x), y)
+    Traceback (most recent call last):
+    ...
+    ValueError: the left side y + z of Eq(y + z, x) is not a multiple of y
+    """
+    factor = sp.cancel(eq.lhs / quantity)
+    if factor == 0 or factor.free_symbols & quantity.free_symbols:
+        raise ValueError(f"the left side {eq.lhs} of {eq} is not a multiple of {quantity}")
+    return eq.rhs / factor
+
+
 def with_term(label, variable, equations):
     """Equations preceded by the coefficient of ``variable`` in the first one's right side.
 

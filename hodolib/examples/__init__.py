@@ -11,8 +11,10 @@ kind of example:
 - :mod:`hodolib.examples.eades_table` -- the 15 cases of Table III.1, one parametrised case;
 - :mod:`hodolib.examples.eades_thrust` -- the six cases of V.5;
 - :mod:`hodolib.examples.eades_exact_intercept` -- the exact intercept of VI.3.1;
+- :mod:`hodolib.examples.altman_ballistic` -- the book's own example for Altman's Section
+  1.3, which prints no numbers: the ballistic orbit O1 from a state;
 - :mod:`hodolib.examples.altman_powered` -- the book's own examples for Altman's Sections
-  1.5 and 1.6, which print no numbers: the powered arc P1 and an impulse;
+  1.5 and 1.6: the powered arc P1 and an impulse;
 - :mod:`hodolib.examples.altman_min_fuel` -- the minimum-fuel intermediate-thrust point of
   Altman 2.5.1.
 
@@ -45,6 +47,7 @@ line of description each, ``--help`` for the keys.
 """
 
 from hodolib.examples import (  # noqa: F401
+    altman_ballistic,
     altman_min_fuel,
     altman_powered,
     culp,

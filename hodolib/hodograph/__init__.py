@@ -20,7 +20,8 @@ about the tip of ``R``, the polar hodograph the circle of radius R about ``(V_r,
 Modules
 -------
 - :mod:`hodolib.hodograph.parameters` -- the hodograph parameters of a state and back,
-  their conic equivalents and the energy and momentum constants;
+  in the plane and in space with the orbit-orientation angles, their conic equivalents
+  and the energy and momentum constants;
 - :mod:`hodolib.hodograph.velocity` -- the velocity hodograph: polar and inertial
   velocity components, the velocity parameter vectors, the unit-vector sets, the
   hodograph circles and the circle measured through computed velocities;
@@ -80,12 +81,15 @@ from hodolib.hodograph.osculating import (
 )
 from hodolib.hodograph.parameters import (
     HodographParameters,
+    OrientedParameters,
     angular_momentum_constant,
     conic_to_hodograph,
     energy_constant,
     hodograph_parameters,
     hodograph_state,
     hodograph_to_conic,
+    oriented_parameters,
+    oriented_state,
 )
 from hodolib.hodograph.powered import (
     HodographicFlight,
@@ -140,6 +144,9 @@ __all__ = [
     "integrate_hodographic",
     "integrate_hodographic_phi",
     "mass_locus",
+    "oriented_parameters",
+    "oriented_state",
+    "OrientedParameters",
     "osculating_hodograph",
     "parameters_from_integrals",
     "polar_acceleration",

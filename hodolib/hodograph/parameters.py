@@ -15,6 +15,12 @@ conic elements ``p``, ``e``, ``omega``, ``nu``. The dictionary is
 The conversions call :mod:`hodolib.twobody.conics` (``state_to_elements``,
 ``perifocal_state``) and add only Altman's names and frame. Motion is counterclockwise
 (``l/m > 0``), as in the report; states are planar, shape (..., 2).
+
+In three dimensions (Figure 1-1) the orbital plane is placed by two orientation angles:
+its inclination ``i`` to the equatorial (X, Y) plane and the direction angle ``Omega`` of
+its line of nodes from the X axis. The plane-imbedded system has its X axis on the line of
+nodes, so that ``Psi`` and ``nu`` are referred to the nodes (:func:`oriented_state`,
+:func:`oriented_parameters`).
 """
 
 from typing import NamedTuple
@@ -26,12 +32,15 @@ from hodolib.twobody.validation import eccentricity, finite, in_range, positive,
 
 __all__ = [
     "HodographParameters",
+    "OrientedParameters",
     "angular_momentum_constant",
     "conic_to_hodograph",
     "energy_constant",
     "hodograph_parameters",
     "hodograph_state",
     "hodograph_to_conic",
+    "oriented_parameters",
+    "oriented_state",
 ]
 
 
@@ -228,6 +237,140 @@ def hodograph_state(C, R, Psi, phi, mu=1.0):
         )
 
     return turn(rp), turn(vp)
+
+
+class OrientedParameters(NamedTuple):
+    """A state in space as Altman describes it, returned by :func:`oriented_parameters`.
+
+    Attributes
+    ----------
+    planar : HodographParameters
+        The hodograph parameters in the plane-imbedded system (X axis on the line of
+        nodes, Z along the angular momentum).
+    inclination : ndarray
+        Incidence angle ``i`` of the orbital plane on the equatorial plane, in [0, pi].
+    node : ndarray
+        Direction angle ``Omega`` of the ascending node from the X axis, in [0, 2 pi);
+        zero for an equatorial orbit, whose line of nodes is undefined.
+    """
+
+    planar: HodographParameters
+    inclination: np.ndarray
+    node: np.ndarray
+
+
+def _plane_axes(inclination, node):
+    """The plane-imbedded X, Y axes in inertial components: the nodes and 90 deg on."""
+    ci, si = np.cos(inclination), np.sin(inclination)
+    cn, sn = np.cos(node), np.sin(node)
+    nodes = np.stack([cn, sn, np.zeros_like(cn)], axis=-1)
+    normal = np.stack([-sn * ci, cn * ci, si], axis=-1)
+    return nodes, normal
+
+
+def oriented_state(C, R, Psi, phi, inclination, node, mu=1.0):
+    """Inertial position and velocity in space from the hodograph parameters.
+
+    The planar state of :func:`hodograph_state`, with ``Psi`` referred to the line of
+    nodes, is carried into the inertial (X, Y, Z) system by the orientation of its plane:
+    the plane-imbedded X axis lies on the ascending node at ``node`` from the inertial X
+    axis, and the plane is inclined by ``inclination`` about it (Figure 1-1).
+
+    Parameters
+    ----------
+    C, R, Psi, phi : array_like
+        As for :func:`hodograph_state`; ``Psi`` from the ascending node.
+    inclination : array_like
+        Inclination of the orbital plane, in [0, pi].
+    node : array_like
+        Direction angle of the ascending node, finite.
+    mu : array_like, optional
+        Gravitational parameter, > 0.
+
+    Returns
+    -------
+    r, v : ndarray
+        Each of shape ``broadcast(...).shape + (3,)``.
+
+    Examples
+    --------
+    The reference ellipse at periapsis, its plane inclined by 90 degrees about the X axis:
+
+    >>> r, v = oriented_state(1.0, 0.5, 0.0, 0.0, np.pi / 2, 0.0)
+    >>> np.round(r, 12) + 0.0, np.round(v, 12) + 0.0
+    (array([0.66666667, 0.        , 0.        ]), array([0. , 0. , 1.5]))
+    >>> oriented_state(1.0, 0.5, 0.0, 0.0, 4.0, 0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: inclination must lie in [0, 3.14159]; got 4.0
+    """
+    inclination = in_range("inclination", inclination, 0.0, np.pi)
+    node = finite("node", node)
+    r, v = hodograph_state(C, R, Psi, phi, mu)
+    nodes, normal = _plane_axes(inclination, node)
+
+    def embed(w):
+        return w[..., :1] * nodes + w[..., 1:] * normal
+
+    return embed(r), embed(v)
+
+
+def oriented_parameters(r, v, mu=1.0):
+    """Hodograph parameters and plane orientation of a state in space.
+
+    The inverse of :func:`oriented_state`: the inclination and node come from the angular
+    momentum ``r x v``, and the state, turned into its plane-imbedded system, gives the
+    planar parameters of :func:`hodograph_parameters`.
+
+    Parameters
+    ----------
+    r, v : array_like
+        Inertial position and velocity, shape (..., 3), not collinear.
+    mu : array_like, optional
+        Gravitational parameter, > 0.
+
+    Returns
+    -------
+    OrientedParameters
+
+    Examples
+    --------
+    >>> r, v = oriented_state(1.0, 0.5, 0.3, 1.0, 0.4, 2.0)
+    >>> op = oriented_parameters(r, v)
+    >>> [round(float(x), 12) for x in (op.planar.C, op.planar.R, op.planar.Psi,
+    ...                                 op.planar.phi, op.inclination, op.node)]
+    [1.0, 0.5, 0.3, 1.0, 0.4, 2.0]
+    >>> oriented_parameters([1.0, 0.0, 0.0], [2.0, 0.0, 0.0])
+    Traceback (most recent call last):
+    ...
+    ValueError: r and v must not be collinear (no orbital plane); got |r x v| = 0.0
+    """
+    r = vectors("r", r, dims=(3,))
+    v = vectors("v", v, dims=(3,))
+    r, v = np.broadcast_arrays(r, v)
+    h = np.cross(r, v)
+    hn = np.linalg.norm(h, axis=-1)
+    scale = np.linalg.norm(r, axis=-1) * np.linalg.norm(v, axis=-1)
+    flat = hn <= 1e-14 * scale
+    if flat.any():
+        raise ValueError(
+            "r and v must not be collinear (no orbital plane); "
+            f"got |r x v| = {float(hn[flat].ravel()[0])!r}"
+        )
+    inclination = np.arccos(np.clip(h[..., 2] / hn, -1.0, 1.0))
+    # the ascending node is along z x h; an equatorial plane has none, and takes node 0
+    node = np.where(
+        np.hypot(h[..., 0], h[..., 1]) > 1e-14 * hn,
+        np.mod(np.arctan2(h[..., 0], -h[..., 1]), 2 * np.pi),
+        0.0,
+    )
+    nodes, normal = _plane_axes(inclination, node)
+
+    def flatten(w):
+        return np.stack([np.sum(w * nodes, -1), np.sum(w * normal, -1)], axis=-1)
+
+    planar = hodograph_parameters(flatten(r), flatten(v), mu)
+    return OrientedParameters(planar, _out(np.array(inclination)), _out(np.array(node)))
 
 
 def hodograph_to_conic(C, R, mu=1.0):

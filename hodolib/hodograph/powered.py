@@ -39,6 +39,12 @@ __all__ = [
 
 _ANGLES = ("Psi", "nu", "phi")
 
+#: Trajectories integrated as one stacked system, with one shared step. Larger sets are
+#: integrated in blocks of this size: DOP853 keeps 13 stage arrays of 5 doubles per
+#: trajectory, half a megabyte here; at twice the size they leave a core's L2 cache and the
+#: time per trajectory grew fourfold (10^4 trajectories, 1 MB of L2 a core).
+_BLOCK = 1024
+
 
 class PoweredFlight(NamedTuple):
     """Samples of a Cartesian powered flight (:func:`integrate_cartesian`).
@@ -136,7 +142,9 @@ def integrate_cartesian(r0, v0, m0, program, t, mu=1.0, rtol=1e-12, atol=1e-12):
     Parameters
     ----------
     r0, v0 : array_like
-        Position and velocity at ``t[0]``, shape (2,) or (n, 2).
+        Position and velocity at ``t[0]``, shape (2,) or (n, 2). The n trajectories are
+        integrated as one stacked system with a vectorised right-hand side and one shared
+        step (in blocks of 1024 trajectories, which keeps the stepper's arrays in cache).
     m0 : array_like
         Mass at ``t[0]``, > 0, scalar or shape (n,).
     program : thrust program
@@ -190,6 +198,23 @@ def integrate_cartesian(r0, v0, m0, program, t, mu=1.0, rtol=1e-12, atol=1e-12):
     m0 = np.broadcast_to(positive("m0", m0), (n,)).astype(float)
     t = _times(t)
     mu = float(positive("mu", mu))
+    if n > _BLOCK:
+        blocks = [
+            integrate_cartesian(
+                r0[k : k + _BLOCK],
+                v0[k : k + _BLOCK],
+                m0[k : k + _BLOCK],
+                program,
+                t,
+                mu,
+                rtol,
+                atol,
+            )
+            for k in range(0, n, _BLOCK)
+        ]
+        return PoweredFlight(
+            t, *(np.concatenate([getattr(b, f) for b in blocks], axis=1) for f in "rvm")
+        )
 
     def rhs(a, b):
         def f(time, y):
@@ -198,16 +223,20 @@ def integrate_cartesian(r0, v0, m0, program, t, mu=1.0, rtol=1e-12, atol=1e-12):
             m = y[4 * n :]
             _positive_mass(m, time)
             te = _inside(time, a, b)
-            rn = np.hypot(r[:, 0], r[:, 1])[:, None]
-            j_r = r / rn
-            j_nu = np.stack([-j_r[:, 1], j_r[:, 0]], -1)
             thrust, gamma = program(te, r.copy(), v.copy(), m.copy())
-            acc = (thrust / m)[:, None] * (
-                np.sin(gamma)[:, None] * j_r + np.cos(gamma)[:, None] * j_nu
-            )
-            acc = acc - mu * r / rn**3
-            mdot = -np.broadcast_to(program.mass_flow(te), (n,))
-            return np.concatenate([v.ravel(), acc.ravel(), mdot])
+            # component arithmetic on whole arrays: with many trajectories the right-hand
+            # side, not the stepper, would otherwise dominate
+            x, z = r[:, 0], r[:, 1]
+            inv_r = 1.0 / np.hypot(x, z)
+            along = thrust / m * inv_r  # thrust acceleration over r
+            sin_g, cos_g = np.sin(gamma), np.cos(gamma)
+            pull = mu * inv_r**3
+            dy = np.empty_like(y)
+            dy[: 2 * n] = y[2 * n : 4 * n]
+            dy[2 * n : 4 * n : 2] = along * (sin_g * x - cos_g * z) - pull * x
+            dy[2 * n + 1 : 4 * n : 2] = along * (sin_g * z + cos_g * x) - pull * z
+            dy[4 * n :] = -np.broadcast_to(program.mass_flow(te), (n,))
+            return dy
 
         return f
 

@@ -18,6 +18,7 @@ from hodolib.hodograph.primer import (
     cartesian_costates,
     hodographic_adjoints,
     integrate_primer,
+    measured_extremal,
     primer_hamiltonian,
 )
 
@@ -107,3 +108,17 @@ def test_min_fuel_example():
     out = min_fuel_example()
     assert all(out["within_tolerance"].values())
     assert abs(its_point(**MIN_FUEL_CASE, gamma=0.3)["tau3_rate"]) > 1e-4
+
+
+@pytest.mark.parametrize("eps", [0.0, 0.02])
+def test_measured_extremal_rates_obey_the_adjoint_equations(eps):
+    """The rates measured on the primer arc equal the generated canonical equations."""
+    times = np.linspace(0.5, 2.5, 5)
+    ex = measured_extremal(X0, TAU0, times, 1e-3, epsilon=eps, V_e=1.0)
+    assert np.allclose(
+        ex.adjoint_rate, adjoint_rates(ex.state, ex.adjoint, ex.gamma, eps, 1.0), rtol=0, atol=1e-8
+    )
+    assert ex.stencil[0].shape == (5, times.size, 5)
+    assert np.allclose(ex.state, ex.stencil[0][2])
+    with pytest.raises(ValueError, match="increasing"):
+        measured_extremal(X0, TAU0, times[::-1], 1e-3, epsilon=eps, V_e=1.0)

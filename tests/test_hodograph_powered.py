@@ -13,6 +13,7 @@ from hodolib.hodograph.powered import (
     integrate_hodographic,
     integrate_hodographic_phi,
 )
+from hodolib.hodograph.reference_cases import measured_hodograph_rates
 from hodolib.hodograph.symbolic import (
     hodograph_symbols,
     in_true_anomaly,
@@ -211,3 +212,17 @@ def test_integrator_errors():
             1.0, 0.5, 0.0, np.pi, 1.0, constant_angle(0.5, np.pi / 2, 10.0),
             np.array([np.pi, np.pi + 0.5]),
         )  # fmt: skip
+
+
+def test_measured_rates_obey_table_1_4():
+    """Rates differenced on the Cartesian flight equal the derived hodographic rates."""
+    program = constant_angle(0.05, 0.3, 1.0)
+    r0, v0 = hodograph_state(1.0, 0.5, 0.0, 2.8)  # phi passes pi: the angles wrap
+    k = measured_hodograph_rates(r0, v0, 1.0, program, np.linspace(0.2, 1.2, 6), 1e-3)
+    names, f = hodographic_rates()
+    R, C, phi, nu, m = (k[n] for n in ("R", "C", "phi", "nu", "m"))
+    rates = dict(zip(names, f(R, C, nu - phi, nu, phi, m, 0.05, 0.3, 0.05, 1.0, 1.0), strict=True))
+    for name in ("R", "C", "phi", "nu", "m"):
+        assert np.allclose(k[name + "dot"], rates[name], rtol=0, atol=1e-8), name
+    with pytest.raises(ValueError, match="greater than 2 h"):
+        measured_hodograph_rates(r0, v0, 1.0, program, [0.001], 1e-3)

@@ -55,6 +55,17 @@ def test_definition_needs_no_derivation():
     assert item["status"] == "verified" and item["layers"]["derived"] is None
 
 
+def test_quoted_theorem_needs_no_derivation_and_names_its_source():
+    layers = [
+        rec("culp:eq:2", "transcribed", definition=False, quoted="Bliss 1946"),
+        rec("culp:eq:2", "checked"),
+    ]
+    item = status(layers, "culp:eq:2")
+    assert item["status"] == "verified" and item["layers"]["derived"] is None
+    assert item["quoted"] == "Bliss 1946"
+    assert status(layers[1:], "culp:eq:2")["quoted"] is None
+
+
 def test_erratum_needs_the_correction_checked():
     e = rec(
         "culp:eq:11",

@@ -9,6 +9,8 @@ from hodolib.numerics.differences import (
     observed_order,
     order_part,
     richardson_weights,
+    stencil_derivative,
+    stencil_points,
 )
 from hodolib.numerics.odes import integrate_accelerations
 
@@ -62,3 +64,14 @@ def test_integrated_oscillators_match_their_solutions():
     assert np.abs(out[..., 0] - exact).max() < 1e-11
     with pytest.raises(ValueError, match="strictly monotonic"):
         integrate_accelerations(lambda _, q, qd: -q, [1.0, 0.0], [0.0, 1.0, 1.0])
+
+
+def test_stencil_derivative_equals_central_difference():
+    x = np.linspace(-1.0, 2.0, 7)
+    # the same sums in another order: they differ by rounding, eps |f| / h**p at most
+    for derivative, bound in ((1, 1e-12), (2, 1e-10)):
+        once = stencil_derivative(np.exp(stencil_points(x, 1e-2)), 1e-2, derivative=derivative)
+        twice = central_difference(np.exp, x, 1e-2, derivative=derivative)
+        assert np.allclose(once, twice, rtol=bound, atol=0)
+    with pytest.raises(ValueError, match="derivative must be 1 or 2"):
+        stencil_derivative(np.zeros((5, 2)), 1e-2, derivative=3)

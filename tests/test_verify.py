@@ -224,3 +224,20 @@ def test_every_check_says_its_kind_and_every_erratum_its_origin_and_effect():
             corrected_holds=[True],
             kind="construction",
         )
+
+
+def test_quoted_theorem_is_recorded_with_its_source():
+    x = sp.Symbol("x")
+    V.transcribe("culp:eq:2", sp.Ge(x**2, 0), quoted="a textbook")
+    assert V.RECORDS[-1]["quoted"] == "a textbook" and not V.RECORDS[-1]["definition"]
+    with pytest.raises(V.VerificationError, match="one of a definition"):
+        V.transcribe("culp:eq:2", sp.Ge(x**2, 0), quoted="a textbook", definition=True)
+    with pytest.raises(V.VerificationError, match="names the source"):
+        V.transcribe("culp:eq:2", sp.Ge(x**2, 0), quoted=" ")
+
+
+def test_solved_for_counts_the_left_side():
+    x, y = sp.symbols("x y")
+    assert V.solved_for(sp.Eq(2 * y, x), y) == x / 2
+    with pytest.raises(ValueError, match="not a multiple"):
+        V.solved_for(sp.Eq(y**2, x), y)

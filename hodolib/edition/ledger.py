@@ -9,8 +9,8 @@ Statuses:
 
 ``verified``
     every layer that applies passed (an equation: transcribed, derived and checked; a
-    definition: transcribed and checked; a section, table or example: checked; a figure:
-    regenerated).
+    definition, a computed number or a quoted theorem: transcribed and checked; a section,
+    table or example: checked; a figure: regenerated).
 ``erratum``
     the printed form (or a claim of the prose) is wrong; the correction is proven and
     checked.
@@ -158,8 +158,12 @@ def build_ledger(records_by_chapter):
 def _ledger_item(row, recorded):
     layers_seen = Counter(r["layer"] for _, r in recorded)
     chapters = Counter(ch for ch, _ in recorded)
-    # a definition, or a number the report computed: neither is derived in sympy
-    definition = any(
+    # a definition, a number the report computed or a theorem it quotes: none is derived
+    quoted = next(
+        (r["quoted"] for _, r in recorded if r["layer"] == "transcribed" and r.get("quoted")),
+        None,
+    )
+    definition = quoted is not None or any(
         r.get("definition") or r.get("numeric_result")
         for _, r in recorded
         if r["layer"] == "transcribed"
@@ -220,6 +224,7 @@ def _ledger_item(row, recorded):
         "layers": layers,
         "erratum": erratum,
         "reason": reason,
+        "quoted": quoted,
         "chapter": chapters.most_common(1)[0][0] if chapters else None,
         "repairs": [
             rep for _, r in recorded if r["layer"] == "transcribed" for rep in r.get("repairs", [])

@@ -198,6 +198,8 @@ def _layers(item):
         marks.append(f"<span class='layer-{'yes' if value else 'no'}'>{html.escape(label)}</span>")
     if item.get("consistency"):
         marks.append("<span class='layer-consistency'>consistency</span>")
+    if item.get("quoted"):
+        marks.append(f"<span class='layer-quoted'>quoted from {html.escape(item['quoted'])}</span>")
     return " ".join(marks)
 
 

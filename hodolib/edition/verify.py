@@ -73,7 +73,9 @@ class VerificationError(AssertionError):
 # layer 1: transcription
 
 
-def transcribe(item_id, expr, *, definition=False, numeric_result=False, note=None, repair=None):
+def transcribe(
+    item_id, expr, *, definition=False, numeric_result=False, quoted=None, note=None, repair=None
+):
     """Record an equation as the report prints it and display it with the report's number.
 
     Parameters
@@ -88,6 +90,11 @@ def transcribe(item_id, expr, *, definition=False, numeric_result=False, note=No
     numeric_result : bool
         The item is a number the report computed (a worked example's result, a value read
         off a figure): it is recomputed and compared (layer 3), not derived in sympy, and
+        layers 1 and 3 make it verified. It is not a definition.
+    quoted : str, optional
+        The item is a theorem the report quotes from the literature without proof (a
+        necessary condition of the calculus of variations, say): the source, as the report
+        cites it. It is tested (layer 3) on the book's computed cases, not derived, and
         layers 1 and 3 make it verified. It is not a definition.
     note : str, optional
         How the printed form is read, where that needs saying (a convention, an ambiguous
@@ -130,13 +137,26 @@ def transcribe(item_id, expr, *, definition=False, numeric_result=False, note=No
         "layer": "transcribed",
         "definition": bool(definition),
         "numeric_result": bool(numeric_result),
+        "quoted": quoted,
         "latex": latex,
         "note": note,
         "repairs": repairs,
     }
-    if definition and numeric_result:
-        raise VerificationError(f"{item_id}: a computed result is not a definition")
-    kind = " (a definition)" if definition else " (a computed result)" if numeric_result else ""
+    if sum((bool(definition), bool(numeric_result), quoted is not None)) > 1:
+        raise VerificationError(
+            f"{item_id}: an item is one of a definition, a computed result or a quoted theorem"
+        )
+    if quoted is not None and not (isinstance(quoted, str) and quoted.strip()):
+        raise VerificationError(f"{item_id}: quoted= names the source; got {quoted!r}")
+    kind = (
+        " (a definition)"
+        if definition
+        else " (a computed result)"
+        if numeric_result
+        else f" (a theorem quoted from {quoted}: tested here, not derived)"
+        if quoted
+        else ""
+    )
     caption = f"Transcribed from the report{kind}"
     if note:
         caption += f"; {note}"
@@ -163,8 +183,9 @@ def mutant(expr, side="rhs"):
 
     One side of an equation (or the expression) is scaled by 8/7, as a misprinted
     coefficient would; a side that is zero, or whose other side is, gets a term instead, so
-    that the perturbed equation is never the same equation rescaled. In a list the first
-    part is perturbed.
+    that the perturbed equation is never the same equation rescaled. A matrix printed on
+    its own (read for its rank, say, which a scale keeps) gets a term in every entry. In a
+    list the first part is perturbed.
 
     Examples
     --------
@@ -177,9 +198,13 @@ def mutant(expr, side="rhs"):
     [Eq(0, x - y + 1/7), x]
     >>> mutant(sp.Le(x, y), side="lhs")
     8*x/7 <= y
+    >>> mutant(sp.ImmutableMatrix([[x, 0]]))
+    Matrix([[x + 1/7, 1/7]])
     """
     if isinstance(expr, (list, tuple)):
         return type(expr)([mutant(expr[0], side=side), *expr[1:]])
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(lambda entry: entry + sp.Rational(1, 7))
     if isinstance(expr, sp.core.relational.Relational):
         # an equation or an inequality, kept unevaluated: x <= 8 x / 7 must stay a relation
         if side == "lhs":

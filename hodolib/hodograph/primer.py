@@ -33,10 +33,12 @@ from scipy.integrate import solve_ivp
 from hodolib.twobody.validation import finite, in_range, positive, vectors
 
 __all__ = [
+    "MeasuredExtremal",
     "PrimerArc",
     "cartesian_costates",
     "hodographic_adjoints",
     "integrate_primer",
+    "measured_extremal",
     "primer_hamiltonian",
     "state_jacobian",
 ]
@@ -347,3 +349,135 @@ def hodographic_adjoints(arc, mu=1.0):
     j_nu = np.stack([-np.sin(hp.nu), np.cos(hp.nu)], -1)
     gamma = np.arctan2(np.sum(arc.lambda_v * j_r, -1), np.sum(arc.lambda_v * j_nu, -1))
     return state, tau, gamma
+
+
+class MeasuredExtremal(NamedTuple):
+    """Altman's variables measured along a primer arc, by :func:`measured_extremal`.
+
+    Attributes
+    ----------
+    state : ndarray
+        ``(R, C, phi, nu, m)`` at the measuring times, shape (n, 5), the angles in (-pi,
+        pi] (:func:`hodographic_adjoints`).
+    adjoint : ndarray
+        ``tau_1 ... tau_5``, shape (n, 5).
+    gamma : ndarray
+        The primer's thrust angle above the local horizon, shape (n,).
+    state_rate : ndarray
+        The rates of the state by fourth-order central differences, shape (n, 5).
+    adjoint_rate : ndarray
+        The rates of the adjoints, likewise, shape (n, 5).
+    hamiltonian : ndarray
+        Lawden's Cartesian Hamiltonian (:func:`primer_hamiltonian`), shape (n,).
+    switching : ndarray
+        Lawden's switching function ``|lambda_v| V_e / m - lambda_m``, shape (n,).
+    stencil : tuple of ndarray
+        ``(state, adjoint, gamma)`` on the five stencil points of every time, each with a
+        leading axis of 5 (:func:`hodolib.numerics.differences.stencil_points`; the angles
+        of each stencil lifted next to its central value), for the rate of any other
+        function of them (:func:`hodolib.numerics.differences.stencil_derivative`).
+    """
+
+    state: np.ndarray
+    adjoint: np.ndarray
+    gamma: np.ndarray
+    state_rate: np.ndarray
+    adjoint_rate: np.ndarray
+    hamiltonian: np.ndarray
+    switching: np.ndarray
+    stencil: tuple
+
+
+def measured_extremal(state0, adjoint0, times, h, *, epsilon, V_e, mu=1.0, rtol=1e-13, atol=1e-13):
+    """Altman's state, adjoints and their rates, measured on Lawden's primer arc.
+
+    The hodographic state and adjoints at ``t = 0`` are carried to the Cartesian state and
+    costates (:func:`cartesian_costates`); that arc is integrated on its own, thrusting
+    along the primer (:func:`integrate_primer`), in one run through every point of the
+    five-point stencils about ``times``; mapped back by ``tau = J^T lambda``
+    (:func:`hodographic_adjoints`), the samples give the rates by central differences. The
+    measurement shares no algebra with Altman's adjoint equations.
+
+    Parameters
+    ----------
+    state0, adjoint0 : array_like
+        ``(R, C, phi, nu, m)`` and ``tau_1 ... tau_5`` at ``t = 0``, shape (5,).
+    times : array_like
+        Increasing measuring times, 1-D, all greater than ``2 h``.
+    h : float
+        Step of the central differences, > 0 (``1e-3`` balances their truncation,
+        ``h**4 |f^(5)| / 30``, against the integration's noise over ``h``).
+    epsilon, V_e : float
+        Mass flow (>= 0; 0 on a coast arc) and exhaust speed (> 0).
+    mu, rtol, atol : float, optional
+        As for :func:`integrate_primer`.
+
+    Returns
+    -------
+    MeasuredExtremal
+
+    Examples
+    --------
+    On a coast arc the Hamiltonian is constant and the mass does not change:
+
+    >>> x0, tau0 = [0.5, 1.0, 0.4, 0.9, 1.0], [0.3, -0.4, 0.2, 0.1, 0.8]
+    >>> ex = measured_extremal(x0, tau0, [0.5, 1.0], 1e-3, epsilon=0.0, V_e=1.0)
+    >>> bool(np.ptp(ex.hamiltonian) < 1e-12), bool(np.all(np.abs(ex.state_rate[:, 4]) < 1e-9))
+    (True, True)
+    >>> measured_extremal(x0, tau0, [0.001], 1e-3, epsilon=0.0, V_e=1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: times must be increasing and greater than 2 h = 0.002; got [0.001]
+    """
+    from hodolib.numerics.differences import stencil_derivative, stencil_points
+
+    times = finite("times", times)
+    h = float(positive("h", h))
+    if times.ndim != 1 or times[0] <= 2 * h or np.any(np.diff(times) <= 0):
+        raise ValueError(
+            f"times must be increasing and greater than 2 h = {2 * h:g}; got {times.tolist()}"
+        )
+    cart, lam = cartesian_costates(np.asarray(state0, float), np.asarray(adjoint0, float), mu)
+    grid = stencil_points(times, h)
+    order = np.argsort(grid.ravel())
+    arc = integrate_primer(
+        cart[:2],
+        cart[2:4],
+        cart[4],
+        lam[:2],
+        lam[2:4],
+        lam[4],
+        np.concatenate([[0.0], grid.ravel()[order]]),
+        epsilon=epsilon,
+        V_e=V_e,
+        mu=mu,
+        rtol=rtol,
+        atol=atol,
+    )
+    state, tau, gamma = hodographic_adjoints(arc, mu)
+    y = np.concatenate(
+        [arc.r, arc.v, arc.m[:, None], arc.lambda_r, arc.lambda_v, arc.lambda_m[:, None]], 1
+    )
+    hamiltonian = primer_hamiltonian(y, epsilon=epsilon, V_e=V_e, mu=mu)
+    switching = np.linalg.norm(arc.lambda_v, axis=1) * V_e / arc.m - arc.lambda_m
+    back = np.empty_like(order)
+    back[order] = np.arange(order.size)
+
+    def on_grid(values):  # the samples at the stencil points, in the grid's shape
+        return values[1:][back].reshape(grid.shape + values.shape[1:])
+
+    state_s, tau_s, gamma_s = on_grid(state), on_grid(tau), on_grid(gamma)
+    # phi and nu wrap at +-pi: each stencil's samples lifted next to its central value
+    state_s[..., 2:4] = state_s[2:3, :, 2:4] + np.angle(
+        np.exp(1j * (state_s[..., 2:4] - state_s[2:3, :, 2:4]))
+    )
+    return MeasuredExtremal(
+        state_s[2],
+        tau_s[2],
+        gamma_s[2],
+        stencil_derivative(state_s, h),
+        stencil_derivative(tau_s, h),
+        on_grid(hamiltonian)[2],
+        on_grid(switching)[2],
+        (state_s, tau_s, gamma_s),
+    )

@@ -32,6 +32,7 @@ __all__ = [
     "REFERENCE_ORBITS",
     "fitted_conic",
     "measured_constants",
+    "measured_hodograph_rates",
     "polar_kinematics",
     "powered_states",
     "reference_orbit",
@@ -284,3 +285,71 @@ def measured_constants(orbit, m):
         "Xdot": v[:, 0],
         "Ydot": v[:, 1],
     }
+
+
+def measured_hodograph_rates(r0, v0, m0, program, times, h, mu=1.0, *, rtol=1e-13, atol=1e-13):
+    """Hodograph parameters, mass and their rates, measured on a Cartesian powered flight.
+
+    The flight from ``(r0, v0, m0)`` at ``t = 0`` under ``program`` is integrated in
+    Cartesian form (:func:`hodolib.hodograph.powered.integrate_cartesian`) once, through
+    every point of the five-point stencils about ``times``; the hodograph parameters of
+    the computed states (:func:`hodolib.hodograph.parameters.hodograph_parameters`) are
+    differenced there. Nothing here uses the hodographic rate equations.
+
+    Parameters
+    ----------
+    r0, v0 : array_like
+        Initial position and velocity, shape (2,).
+    m0 : float
+        Initial mass, > 0.
+    program : thrust program
+        See :mod:`hodolib.hodograph.thrust`.
+    times : array_like
+        Increasing measuring times, 1-D, all greater than ``2 h``.
+    h : float
+        Step of the fourth-order central differences, > 0.
+    mu, rtol, atol : float, optional
+        As for ``integrate_cartesian``.
+
+    Returns
+    -------
+    dict
+        By name, arrays over ``times``: ``R, C, phi, nu, m`` (angles in (-pi, pi]), their
+        rates ``Rdot, Cdot, phidot, nudot, mdot``, and ``h_E = V**2 - 2 mu / r``.
+
+    Examples
+    --------
+    With no thrust, C and R do not change:
+
+    >>> from hodolib.hodograph.thrust import coast
+    >>> k = measured_hodograph_rates([2 / 3, 0.0], [0.0, 1.5], 1.0, coast(), [0.5], 1e-3)
+    >>> [round(float(k[n][0]), 9) + 0.0 for n in ("C", "R", "Cdot", "Rdot", "h_E")]
+    [1.0, 0.5, 0.0, 0.0, -0.75]
+    """
+    from hodolib.hodograph.parameters import hodograph_parameters
+    from hodolib.hodograph.powered import integrate_cartesian
+    from hodolib.numerics.differences import stencil_derivative, stencil_points
+
+    times = finite("times", times)
+    h = float(positive("h", h))
+    if times.ndim != 1 or times[0] <= 2 * h or np.any(np.diff(times) <= 0):
+        raise ValueError(
+            f"times must be increasing and greater than 2 h = {2 * h:g}; got {times.tolist()}"
+        )
+    grid = stencil_points(times, h)
+    order = np.argsort(grid.ravel())
+    flight = integrate_cartesian(
+        r0, v0, m0, program, np.concatenate([[0.0], grid.ravel()[order]]), mu, rtol, atol
+    )
+    back = np.empty_like(order)
+    back[order] = np.arange(order.size)
+    r, v, m = (x[1:][back].reshape(grid.shape + x.shape[1:]) for x in flight[1:])
+    hp = hodograph_parameters(r, v, mu)
+    q = np.stack([hp.R, hp.C, hp.phi, hp.nu, m], -1)
+    # phi and nu wrap at +-pi: each stencil's samples lifted next to its central value
+    q[..., 2:4] = q[2:3, :, 2:4] + np.angle(np.exp(1j * (q[..., 2:4] - q[2:3, :, 2:4])))
+    rates = stencil_derivative(q, h)
+    out = dict(zip(("R", "C", "phi", "nu", "m"), q[2].T, strict=True))
+    out.update(zip(("Rdot", "Cdot", "phidot", "nudot", "mdot"), rates.T, strict=True))
+    out["h_E"] = np.sum(v[2] ** 2, -1) - 2.0 * mu / np.linalg.norm(r[2], axis=-1)
+    return out

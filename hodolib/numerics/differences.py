@@ -15,6 +15,8 @@ __all__ = [
     "observed_order",
     "order_part",
     "richardson_weights",
+    "stencil_derivative",
+    "stencil_points",
 ]
 
 # Fourth-order central stencils on the offsets -2h, -h, 0, h, 2h.
@@ -71,6 +73,81 @@ def central_difference(f, x, h, *, derivative=1):
         if w:
             total = total + w * np.asarray(f(x + k * h))
     return total / h**power
+
+
+def stencil_points(x, h):
+    """The points of :func:`central_difference`'s stencils: ``x + k h``, k = -2 ... 2.
+
+    For a function that is costly to call but cheap to evaluate at many points at once (an
+    integration sampled at every stencil point in one run): evaluate it on these points,
+    adjust the samples if need be (an angle unwrapped next to its central value), and
+    difference them with :func:`stencil_derivative`.
+
+    Parameters
+    ----------
+    x : array_like
+        Points at which to differentiate.
+    h : float
+        Step, > 0.
+
+    Returns
+    -------
+    ndarray
+        Shape ``(5,) + x.shape``.
+
+    Examples
+    --------
+    >>> stencil_points([0.0, 1.0], 0.5)
+    array([[-1. ,  0. ],
+           [-0.5,  0.5],
+           [ 0. ,  1. ],
+           [ 0.5,  1.5],
+           [ 1. ,  2. ]])
+    """
+    x = finite("x", x)
+    h = float(positive("h", h))
+    return np.stack([x + k * h for k in range(-2, 3)])
+
+
+def stencil_derivative(samples, h, *, derivative=1):
+    """Fourth-order central difference from the samples on :func:`stencil_points`.
+
+    Parameters
+    ----------
+    samples : array_like
+        Shape ``(5, ...)``: the function at ``x - 2h, x - h, x, x + h, x + 2h``.
+    h : float
+        Step, > 0.
+    derivative : {1, 2}
+        Which derivative.
+
+    Returns
+    -------
+    ndarray
+        Shape ``samples.shape[1:]``; the truncation error is that of
+        :func:`central_difference`.
+
+    Examples
+    --------
+    >>> x = np.array([0.0, 0.5])
+    >>> d = stencil_derivative(np.sin(stencil_points(x, 1e-3)), 1e-3)
+    >>> bool(np.allclose(d, np.cos(x), atol=1e-12))
+    True
+    >>> stencil_derivative(np.zeros((4, 2)), 1e-3)
+    Traceback (most recent call last):
+    ...
+    ValueError: samples must have 5 rows, one per stencil point; got shape (4, 2)
+    """
+    if derivative not in _STENCILS:
+        raise ValueError(f"derivative must be 1 or 2; got {derivative!r}")
+    samples = finite("samples", samples)
+    if samples.shape[:1] != (5,):
+        raise ValueError(
+            f"samples must have 5 rows, one per stencil point; got shape {samples.shape}"
+        )
+    h = float(positive("h", h))
+    weights, power = _STENCILS[derivative]
+    return np.tensordot(weights, samples, axes=(0, 0)) / h**power
 
 
 def richardson_weights(scales, orders):

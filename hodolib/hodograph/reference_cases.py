@@ -291,8 +291,8 @@ def measured_hodograph_rates(r0, v0, m0, program, times, h, mu=1.0, *, rtol=1e-1
     """Hodograph parameters, mass and their rates, measured on a Cartesian powered flight.
 
     The flight from ``(r0, v0, m0)`` at ``t = 0`` under ``program`` is integrated in
-    Cartesian form (:func:`hodolib.hodograph.powered.integrate_cartesian`) once, through
-    every point of the five-point stencils about ``times``; the hodograph parameters of
+    Cartesian form once, through every point of the five-point stencils about ``times``
+    (:func:`hodolib.hodograph.osculating.sampled_flight`); the hodograph parameters of
     the computed states (:func:`hodolib.hodograph.parameters.hodograph_parameters`) are
     differenced there. Nothing here uses the hodographic rate equations.
 
@@ -326,8 +326,8 @@ def measured_hodograph_rates(r0, v0, m0, program, times, h, mu=1.0, *, rtol=1e-1
     >>> [round(float(k[n][0]), 9) + 0.0 for n in ("C", "R", "Cdot", "Rdot", "h_E")]
     [1.0, 0.5, 0.0, 0.0, -0.75]
     """
+    from hodolib.hodograph.osculating import sampled_flight
     from hodolib.hodograph.parameters import hodograph_parameters
-    from hodolib.hodograph.powered import integrate_cartesian
     from hodolib.numerics.differences import stencil_derivative, stencil_points
 
     times = finite("times", times)
@@ -337,13 +337,7 @@ def measured_hodograph_rates(r0, v0, m0, program, times, h, mu=1.0, *, rtol=1e-1
             f"times must be increasing and greater than 2 h = {2 * h:g}; got {times.tolist()}"
         )
     grid = stencil_points(times, h)
-    order = np.argsort(grid.ravel())
-    flight = integrate_cartesian(
-        r0, v0, m0, program, np.concatenate([[0.0], grid.ravel()[order]]), mu, rtol, atol
-    )
-    back = np.empty_like(order)
-    back[order] = np.arange(order.size)
-    r, v, m = (x[1:][back].reshape(grid.shape + x.shape[1:]) for x in flight[1:])
+    r, v, m = sampled_flight(r0, v0, m0, program, grid, mu, rtol=rtol, atol=atol)(grid)
     hp = hodograph_parameters(r, v, mu)
     q = np.stack([hp.R, hp.C, hp.phi, hp.nu, m], -1)
     # phi and nu wrap at +-pi: each stencil's samples lifted next to its central value

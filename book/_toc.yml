@@ -66,6 +66,22 @@ parts:
           - file: altman/02b-extremal-conditions
           - file: altman/03-genesis
           - file: altman/03b-time-and-mass-loci
+          - file: altman/04a-orbital-hodographs
+          - file: altman/04b-direct-transforms
+          - file: altman/04c-inverse-transforms
+          - file: altman/05a-time-state
+          - file: altman/05b-time-locus-transformation
+          - file: altman/05c-hodograph-from-time-locus
+          - file: altman/05d-eccentric-anomaly
+          - file: altman/05e-involutes
+          - file: altman/06a-areal-map
+          - file: altman/06b-areal-map-discussion
+          - file: altman/07-trajectory-classes
+          - file: altman/08a-trajectory-field
+          - file: altman/08b-vector-formulas
+          - file: altman/08c-parameter-variations
+          - file: altman/08d-optimization-criteria
+          - file: altman/08e-mass-state-and-curvature
   - caption: Verification
     chapters:
       - file: verification

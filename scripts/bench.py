@@ -30,6 +30,7 @@ TARGETS = {
     "Culp Fig. 16-20 family": 30.0,
     "cw_propagate, 10^6 states": 0.5,
     "powered flight, 10^4 trajectories": 5.0,
+    "Altman point functions, 10^6 points": 0.5,
     "RELMOT iterated case": 1.0,
     "RELMOT sample deck": 5.0,
 }
@@ -110,6 +111,54 @@ def powered_flights(n=10**4):
     return best
 
 
+def altman_point_functions(n=10**6):
+    """Seconds for each of Altman's time laws, hodograph transforms and curve geometries on
+    n points of O1 (one call each, best of three), by name."""
+    import numpy as np
+
+    from hodolib.hodograph.areal import areal_map_point
+    from hodolib.hodograph.complex_maps import (
+        acceleration_map,
+        dt1_position_to_velocity,
+        dt2_velocity_to_acceleration,
+        position_map,
+        velocity_map,
+    )
+    from hodolib.hodograph.inverse_transforms import it3_acceleration_to_position
+    from hodolib.hodograph.time_laws import elapsed_time
+    from hodolib.hodograph.trajectory_field import acceleration_hodograph_frame
+    from hodolib.numerics.plane_curves import curvature, parametric_arc_length
+
+    phi = np.linspace(-3.0, 3.0, n)
+    z, w, q = (
+        position_map(1.0, 0.5, phi),
+        velocity_map(1.0, 0.5, phi),
+        acceleration_map(1.0, 0.5, phi),
+    )
+    tangent = 1j * np.exp(1j * phi)
+    d1 = np.stack([np.cos(phi), np.sin(phi)], -1)
+    d2 = np.stack([-np.sin(phi), np.cos(phi)], -1)
+    calls = {
+        "time law (5-3)": lambda: elapsed_time(1.0, 0.5, phi),
+        "DT1": lambda: dt1_position_to_velocity(z, tangent),
+        "DT2": lambda: dt2_velocity_to_acceleration(w, tangent),
+        "IT3": lambda: it3_acceleration_to_position(q),
+        "areal map point F": lambda: areal_map_point(1.0, 0.5, phi),
+        "acceleration hodograph frame": lambda: acceleration_hodograph_frame(1.0, 0.5, phi),
+        "curvature": lambda: curvature(d1, d2),
+        "arc length": lambda: parametric_arc_length(d1, phi),
+    }
+    out = {}
+    for name, call in calls.items():
+        best = float("inf")
+        for _ in range(3):
+            start = time.perf_counter()
+            call()
+            best = min(best, time.perf_counter() - start)
+        out[name] = best
+    return out
+
+
 def relmot_deck():
     """Seconds of the slowest iterated case (ICASE 4, 5) and of the whole sample deck."""
     from hodolib.relmot import run_deck
@@ -182,6 +231,9 @@ def main():
     vectorised, loop = propagation()
     measured += [("cw_propagate, 10^6 states", vectorised), ("plain-Python loop, 10^6", loop)]
     measured.append(("powered flight, 10^4 trajectories", powered_flights()))
+    for name, seconds in altman_point_functions().items():
+        TARGETS[f"{name}, 10^6 points"] = TARGETS["Altman point functions, 10^6 points"]
+        measured.append((f"{name}, 10^6 points", seconds))
     iterated, deck = relmot_deck()
     measured += [("RELMOT iterated case", iterated), ("RELMOT sample deck", deck)]
     for name, seconds in measured:

@@ -35,10 +35,23 @@ ROOT = Path(__file__).resolve().parents[1]
 TRANSCRIBED = re.compile(r"""V\.transcribe\(\s*["']([a-z]+:[a-z]+:[^"']+)["']""")
 
 
+LEDGER = ROOT / "book" / "_build" / "ledger.json"
+
+
 def transcribed_items(chapter):
     """The items a chapter transcribes (equations, and the formulas of captions, claims and
-    decks), in order, without repeats."""
-    return list(dict.fromkeys(TRANSCRIBED.findall(chapter.read_text(encoding="utf-8"))))
+    decks), in order, without repeats: those named in a ``V.transcribe("id"`` call, and,
+    once the book has been built, those the ledger shows transcribed in the chapter (ids
+    formed in a loop, such as a table's rows)."""
+    named = TRANSCRIBED.findall(chapter.read_text(encoding="utf-8"))
+    if LEDGER.exists():
+        doc = chapter.resolve().relative_to(ROOT / "book").with_suffix("").as_posix()
+        named += [
+            item["id"]
+            for item in json.loads(LEDGER.read_text(encoding="utf-8"))["items"]
+            if item["chapter"] == doc and item["layers"].get("transcribed")
+        ]
+    return list(dict.fromkeys(named))
 
 
 def attempt(chapter, item, timeout):

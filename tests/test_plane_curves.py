@@ -92,3 +92,42 @@ def test_bad_inputs():
         tangent_angle([np.nan, 1.0])
     with pytest.raises(ValueError, match="n >= 3"):
         sampled_derivatives([[0.0, 0.0], [1.0, 1.0]], [0.0, 1.0])
+
+
+def test_involute_of_circle_and_its_pedal_is_archimedes_spiral():
+    from hodolib.numerics.plane_curves import involute, pedal
+
+    t = np.linspace(0.0, 4 * np.pi, 2001)
+    q = 1.5 * np.stack([np.cos(t), np.sin(t)], -1)
+    d1 = 1.5 * np.stack([-np.sin(t), np.cos(t)], -1)
+    z = involute(q, d1, t)
+    exact = 1.5 * np.stack([np.cos(t) + t * np.sin(t), np.sin(t) - t * np.cos(t)], -1)
+    assert np.allclose(z, exact, atol=1e-9)
+    # the involute's tangent is along the circle's radius, so its pedal about the centre
+    # is the foot on that tangent: Archimedes' spiral of polar 1.5 t
+    dz = 1.5 * np.stack([t * np.cos(t), t * np.sin(t)], -1)
+    feet = pedal(z[1:], dz[1:])
+    assert np.allclose(np.hypot(feet[:, 0], feet[:, 1]), 1.5 * t[1:], atol=1e-8)
+
+
+def test_involute_curvature_centre_is_the_tangency_point():
+    from hodolib.numerics.plane_curves import involute
+
+    t = np.linspace(0.0, 3.0, 3001)
+    q = np.stack([np.cos(t), 0.6 * np.sin(t)], -1)
+    d1 = np.stack([-np.sin(t), 0.6 * np.cos(t)], -1)
+    z = involute(q, d1, t)
+    e1, e2 = sampled_derivatives(z, t)
+    centre, _ = osculating_circle(z[100:-100], e1[100:-100], e2[100:-100])
+    assert np.allclose(centre, q[100:-100], atol=1e-4)
+
+
+def test_pedal_and_inversion_errors():
+    from hodolib.numerics.plane_curves import invert_in_circle, pedal
+
+    with pytest.raises(ValueError, match="must not vanish"):
+        pedal([[1.0, 0.0]], [[0.0, 0.0]])
+    p = np.array([[2.0, 1.0], [-0.3, 0.4]])
+    assert np.allclose(invert_in_circle(invert_in_circle(p, 1.3), 1.3), p)
+    with pytest.raises(ValueError, match="centre"):
+        invert_in_circle([[1.0, 1.0]], 1.0, centre=(1.0, 1.0))

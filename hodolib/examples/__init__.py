@@ -16,7 +16,14 @@ kind of example:
 - :mod:`hodolib.examples.altman_powered` -- the book's own examples for Altman's Sections
   1.5 and 1.6: the powered arc P1 and an impulse;
 - :mod:`hodolib.examples.altman_min_fuel` -- the minimum-fuel intermediate-thrust point of
-  Altman 2.5.1.
+  Altman 2.5.1;
+- :mod:`hodolib.examples.altman_transforms` -- the direct hodograph transforms at one point
+  of O1 (Altman 4.3);
+- :mod:`hodolib.examples.altman_intercept` -- an orbit from its time locus and an intercept
+  in time state space (Altman 5.3, 5.5);
+- :mod:`hodolib.examples.altman_areal` -- the areal map of O1 (Altman 6.2-6.4);
+- :mod:`hodolib.examples.altman_transfers` -- the family of powered transfers on which the
+  criteria of Altman 8.5 are explored.
 
 Every example is registered under its catalogue id
 (:data:`hodolib.examples.registry.EXAMPLES`) and returns a
@@ -47,9 +54,13 @@ line of description each, ``--help`` for the keys.
 """
 
 from hodolib.examples import (  # noqa: F401
+    altman_areal,
     altman_ballistic,
+    altman_intercept,
     altman_min_fuel,
     altman_powered,
+    altman_transfers,
+    altman_transforms,
     culp,
     eades_exact_intercept,
     eades_impulse,

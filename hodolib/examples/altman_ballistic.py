@@ -20,7 +20,7 @@ from hodolib.twobody.integrator import integrate_two_body
 
 __all__ = ["O1_STATE", "ballistic_orbit_example"]
 
-#: The orbit O1 and the point it is entered at: C, R, Psi (rad), phi (rad), mu.
+#: The orbit O1 and the point it is entered at, by C, R, Psi (rad), phi (rad) and mu.
 O1_STATE = dict(C=1.0, R=0.5, Psi=0.3, phi=1.0, mu=1.0)
 
 _TOL = dict(rtol=1e-13, atol=1e-13)

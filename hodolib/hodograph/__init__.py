@@ -47,6 +47,27 @@ Modules
 - :mod:`hodolib.hodograph.loci` -- the time and mass loci (Sections 3.2, 3.3): the time
   locus of a conic from its time law, Archimedes' spiral, the equal-period spiral, the
   mass locus;
+- :mod:`hodolib.hodograph.complex_maps` -- the complex maps z, w, q of position, velocity
+  and acceleration (Section 4), the direct transforms DT1-DT3, and the maps measured on
+  computed motions;
+- :mod:`hodolib.hodograph.inverse_transforms` -- the inverse transforms IT1-IT3 and the
+  tangent angle of the acceleration hodograph;
+- :mod:`hodolib.hodograph.time_laws` -- the time laws, elliptic and hyperbolic (Section 5,
+  Table 5-1), the polar slope of the time locus and the pseudo-hodograph;
+- :mod:`hodolib.hodograph.time_state` -- time state space: the orbit from its time locus,
+  the perimetric time curve, intercept and rendezvous conditions;
+- :mod:`hodolib.hodograph.eccentric_anomaly` -- the report's constructions of the
+  eccentric anomaly in velocity space, as computed point lists;
+- :mod:`hodolib.hodograph.areal` -- the areal map of time (Section 6): the parameters x',
+  beta, the map point F and its oval, the Cassini and Cartesian oval fits;
+- :mod:`hodolib.hodograph.families` -- orbit families by conic and hodograph parameters
+  (Section 7, Tables 7-1 to 7-4), the constant-radius and constant-speed contours;
+- :mod:`hodolib.hodograph.trajectory_field` -- the trajectory field in acceleration space
+  (Sections 8.1-8.3): tangent angle, unit-vector sets, Frenet frame, curvature and arc
+  length of the acceleration hodograph;
+- :mod:`hodolib.hodograph.field_variations` -- the variations of the trajectory field's
+  parameters (Section 8.4, Tables 8-1 to 8-3), the mass integrals and the curvature of the
+  ballistic acceleration hodograph (8.7, 8.8);
 - :mod:`hodolib.hodograph.reference_cases` -- the reference orbits (near-circular to
   hyperbolic) and the powered arc that the checks of Section 1 share, the kinematics
   measured on them, and the evaluation of a transcribed equation on measured values.

@@ -1,4 +1,5 @@
-"""Differential geometry of plane curves: arc length, tangent angle, curvature, Frenet frame.
+"""Differential geometry of plane curves: arc length, tangent angle, curvature, Frenet frame,
+and the derived curves of a curve: its involute, its pedal and its inverse in a circle.
 
 A plane curve ``q(t)`` is given either by its derivatives in a parameter (``q'``, ``q''``,
 from a closed form) or by samples (:func:`sampled_derivatives` then estimates them). The
@@ -6,7 +7,10 @@ geometry does not depend on the parameter: the unit tangent ``T = q' / |q'|``, t
 ``N`` (``T`` turned by +90 degrees), the signed curvature ``kappa = (q' x q'') / |q'|**3``
 (positive where the curve turns to the left, ``dT/ds = kappa N``), the tangent angle
 ``tau`` (``d tau / ds = kappa``) and the osculating circle, of radius ``1 / |kappa|`` about
-``q + N / kappa``.
+``q + N / kappa``. The involute ``q - s T`` is the path of the end of a taut cord
+unwound from the curve (``s`` the arc length from where the cord leaves it); the pedal
+with respect to a point is the locus of the feet of the perpendiculars from the point to
+the tangents; the inverse in a circle of radius ``k`` maps ``q`` to ``k**2 q / |q|**2``.
 
 Vectors have their two components on the last axis; every function is vectorised over
 the leading axes.
@@ -14,14 +18,17 @@ the leading axes.
 
 import numpy as np
 
-from hodolib.twobody.validation import finite, vectors
+from hodolib.twobody.validation import finite, positive, vectors
 
 __all__ = [
     "arc_length",
     "curvature",
     "frenet_frame",
+    "involute",
+    "invert_in_circle",
     "osculating_circle",
     "parametric_arc_length",
+    "pedal",
     "sampled_derivatives",
     "tangent_angle",
 ]
@@ -266,3 +273,120 @@ def sampled_derivatives(points, t):
     d1 = np.gradient(points, t, axis=0, edge_order=2)
     d2 = np.gradient(d1, t, axis=0, edge_order=2)
     return d1, d2
+
+
+def involute(q, d1, t):
+    """Involute of a curve: the end of a taut cord unwound from it, ``q - s T``.
+
+    ``z_I = z_B - s_B dz_B/ds_B`` (Altman's eq. 5-70B): the cord leaves the curve at the
+    first sample ``t[0]`` (the point of initiation); at the tangency point ``q(t)`` its free
+    length is the arc length ``s`` from there (:func:`parametric_arc_length`), laid back
+    along the unit tangent ``T = q' / |q'|``.
+
+    Parameters
+    ----------
+    q, d1 : array_like
+        The curve and its derivative ``q'`` at the parameters ``t``, shape ``(n, 2)``.
+    t : array_like
+        Increasing parameters, shape ``(n,)``, ``n >= 3``.
+
+    Returns
+    -------
+    ndarray
+        Shape ``(n, 2)``; the first point is ``q[0]``.
+
+    Examples
+    --------
+    The involute of the unit circle is ``(cos t + t sin t, sin t - t cos t)``:
+
+    >>> t = np.linspace(0.0, np.pi, 201)
+    >>> q = np.stack([np.cos(t), np.sin(t)], -1)
+    >>> z = involute(q, np.stack([-np.sin(t), np.cos(t)], -1), t)
+    >>> exact = np.stack([np.cos(t) + t * np.sin(t), np.sin(t) - t * np.cos(t)], -1)
+    >>> bool(np.max(np.abs(z - exact)) < 1e-8)
+    True
+    """
+    q = vectors("q", q, dims=(2,))
+    d1, speed = _speed("d1", d1)
+    if q.shape != d1.shape:
+        raise ValueError(f"q and d1 must have one shape; got {q.shape}, {d1.shape}")
+    s = parametric_arc_length(d1, t)
+    return q - s[:, None] * d1 / speed[:, None]
+
+
+def pedal(q, d1, point=(0.0, 0.0)):
+    """Pedal of a curve: the foot of the perpendicular from ``point`` to each tangent.
+
+    ``point + (q - point) - ((q - point) . T) T`` with ``T = q' / |q'|``.
+
+    Parameters
+    ----------
+    q, d1 : array_like
+        Points of the curve and its derivatives, shape ``(..., 2)``.
+    point : array_like, optional
+        The pedal point, shape ``(2,)``.
+
+    Returns
+    -------
+    ndarray
+        Shape ``q.shape``.
+
+    Examples
+    --------
+    The pedal of the unit circle about (0, -0.5): at the top of the circle the foot is the
+    point of contact, on the vertical tangent x = 1 it is level with the pedal point:
+
+    >>> pedal([[0.0, 1.0]], [[-1.0, 0.0]], point=(0.0, -0.5))
+    array([[0., 1.]])
+    >>> pedal([[1.0, 0.0]], [[0.0, 1.0]], point=(0.0, -0.5))
+    array([[ 1. , -0.5]])
+    """
+    q = vectors("q", q, dims=(2,))
+    d1, speed = _speed("d1", d1)
+    point = vectors("point", point, dims=(2,))
+    unit = d1 / speed[..., None]
+    rel = q - point
+    along = np.sum(rel * unit, axis=-1)
+    return q - along[..., None] * unit
+
+
+def invert_in_circle(points, radius, centre=(0.0, 0.0)):
+    """Geometric inversion in the circle of ``radius`` about ``centre``.
+
+    ``c + radius**2 (p - c) / |p - c|**2``: the image lies on the ray from the centre
+    through the point, at the distance ``radius**2 / |p - c|``.
+
+    Parameters
+    ----------
+    points : array_like
+        Shape ``(..., 2)``, none at the centre.
+    radius : float
+        Radius of the circle of inversion, > 0.
+    centre : array_like, optional
+        Shape ``(2,)``.
+
+    Returns
+    -------
+    ndarray
+        Shape ``points.shape``.
+
+    Examples
+    --------
+    >>> invert_in_circle([[2.0, 0.0], [0.0, 0.5]], 1.0)
+    array([[0.5, 0. ],
+           [0. , 2. ]])
+    >>> invert_in_circle([[0.0, 0.0]], 1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: points must not lie at the centre of inversion; got [0. 0.]
+    """
+    points = vectors("points", points, dims=(2,))
+    radius = positive("radius", radius)
+    centre = vectors("centre", centre, dims=(2,))
+    rel = points - centre
+    d2 = np.sum(rel * rel, axis=-1)
+    if (d2 == 0).any():
+        raise ValueError(
+            f"points must not lie at the centre of inversion; got {points[d2 == 0][0]}"
+        )
+    return centre + radius**2 * rel / d2[..., None]

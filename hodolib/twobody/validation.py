@@ -163,6 +163,46 @@ def vectors(name, x, dims=(2, 3)):
     return arr
 
 
+def complex_finite(name, z):
+    """Return ``z`` as a complex array with finite parts, raising otherwise.
+
+    Examples
+    --------
+    >>> complex_finite("w", [1 + 2j, 3])
+    array([1.+2.j, 3.+0.j])
+    >>> complex_finite("w", [1j, complex("nan")])
+    Traceback (most recent call last):
+    ...
+    ValueError: w must be finite; got (nan+0j)
+    """
+    try:
+        arr = np.asarray(z, dtype=complex)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be a complex number or array; got {z!r}") from exc
+    bad = ~np.isfinite(arr)
+    if bad.any():
+        raise ValueError(f"{name} must be finite; got {complex(arr[bad].ravel()[0])!r}")
+    return arr
+
+
+def nonzero(name, x, what):
+    """Raise unless every entry of ``x`` (real or complex) is nonzero; ``what`` says why.
+
+    Examples
+    --------
+    >>> nonzero("z", np.array([1j, 2.0]), "the centre is excluded")
+    >>> nonzero("z", np.array([1j, 0.0]), "the centre is excluded")
+    Traceback (most recent call last):
+    ...
+    ValueError: z must not be 0 (the centre is excluded); got 0j
+    """
+    bad = np.asarray(x) == 0
+    if np.any(bad):
+        raise ValueError(
+            f"{name} must not be 0 ({what}); got {complex(np.asarray(x)[bad].ravel()[0])!r}"
+        )
+
+
 def _fmt(v):
     if np.isinf(v):
         return "inf" if v > 0 else "-inf"

@@ -3,33 +3,41 @@
     python scripts/mutate.py [--per-chapter N | --all] [--seed S | --seed-from-commit]
                              [--items ID ...] [CHAPTER ...]
 
-For each sampled item, the chapter that transcribes it is executed once with that item's
-printed form perturbed (``hodolib.edition.verify.mutant``: one side scaled by 8/7, the
-right or, for ``ID@lhs``, the left), as if the report had printed it so. The item's own
-derivation or check must then fail, and the failure must name that item: a mutant that
-survives, or that is caught only by some later item, shows a layer that does not test what
-its name says. The items and sides are drawn anew on each run (the seed is printed, so that
-a run can be repeated), or from the commit checked out (``--seed-from-commit``:
-each commit draws its own sample, and the same sample every time it is tested). The share
-of mutants killed and every survivor are printed and written to
-``book/_build/mutation.json``. The exit status is 1 if any mutant survived.
+Each sampled item of a chapter is perturbed in its printed form
+(``hodolib.edition.verify.mutant``: one side scaled by 8/7, the right or, for ``ID@lhs``,
+the left), as if the report had printed it so. The item's own derivation or check must
+then fail, and the failure must name that item: a mutant that survives, or that is caught
+only by some later item, shows a layer that does not test what its name says. Each chapter
+is executed once, and a mutant is forked at its item's transcription
+(``hodolib.edition.mutation``), so that a chapter's mutants cost little more than the
+chapter. The items and sides are drawn anew on each run (the seed is printed, so that a
+run can be repeated), or from the commit checked out (``--seed-from-commit``: each commit
+draws its own sample, and the same sample every time it is tested); ``--all`` takes both
+sides of every item a chapter transcribes. The share of mutants killed and every survivor
+are printed and written to ``book/_build/mutation.json``. The exit status is 1 if any
+mutant survived or any chapter failed as printed.
 """
 
-import argparse
-import json
 import os
-import random
-import re
-import subprocess
-import sys
-import time
-from concurrent.futures import ProcessPoolExecutor
-from pathlib import Path
 
-from run_chapter import run
+# A mutant is forked from a running chapter: no numeric library may hold worker threads
+# across the fork. Set before numpy is imported by anything below.
+for _threads in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_threads] = "1"
 
-from hodolib.edition.execute import toc_chapters
-from hodolib.edition.verify import MUTATE_ENV
+import argparse  # noqa: E402
+import json  # noqa: E402
+import multiprocessing  # noqa: E402
+import random  # noqa: E402
+import re  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import tempfile  # noqa: E402
+import time  # noqa: E402
+from concurrent.futures import ProcessPoolExecutor  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+from hodolib.edition.execute import toc_chapters  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 TRANSCRIBED = re.compile(r"""V\.transcribe\(\s*["']([a-z]+:[a-z]+:[^"']+)["']""")
@@ -54,18 +62,27 @@ def transcribed_items(chapter):
     return list(dict.fromkeys(named))
 
 
-def attempt(chapter, item, timeout):
-    """Execute the chapter with one item mutated; (chapter, item, outcome, detail)."""
-    os.environ[MUTATE_ENV] = item
-    seconds, _, error = run(chapter, timeout)
-    if error is None:
-        return chapter, item, "survived", f"the chapter ran clean in {seconds:.0f} s"
-    failing = re.findall(r"VerificationError: ([a-z]+:[a-z]+:[^:\s]+):", error)
-    if failing and failing[-1] == item.partition("@")[0]:
-        return chapter, item, "killed", "its own layer failed"
-    if failing:
-        return chapter, item, "caught downstream", f"first failure on {failing[-1]}"
-    return chapter, item, "caught downstream", "the chapter failed outside a verification layer"
+def mutate_chapter(chapter, wanted, timeout):
+    """Worker: execute one chapter with its mutants; (verdicts, error of the chapter)."""
+    from hodolib.edition.mutation import execute_chapter
+
+    # progress to this terminal; the chapter's own output is not wanted here
+    out = os.fdopen(os.dup(1), "w", buffering=1)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, 1)
+    os.dup2(devnull, 2)
+    name = chapter.relative_to(ROOT).as_posix()
+
+    def progress(v):
+        print(f"  {v['item']}: {v['outcome']} ({v['detail']}; {v['seconds']} s)", file=out)
+
+    with tempfile.TemporaryDirectory(prefix="hodolib-mutants-") as figures:
+        os.environ["HODOLIB_FIGURE_DIR"] = figures  # the book's figures stay as built
+        os.environ["MPLBACKEND"] = "Agg"
+        start = time.perf_counter()
+        verdicts, error = execute_chapter(chapter, wanted, timeout=timeout, progress=progress)
+    print(f"{name}: {len(verdicts)} mutants in {time.perf_counter() - start:.0f} s", file=out)
+    return verdicts, error
 
 
 def main(argv=None):
@@ -91,33 +108,33 @@ def main(argv=None):
     chapters = [p.resolve() for p in args.chapters] or toc_chapters(ROOT / "book")
     work = []
     for chapter in chapters:
+        if args.all:
+            work.append((chapter, None))  # both sides of every item, found as it runs
+            continue
         items = transcribed_items(chapter)
         if args.items:
             # an id, or id@lhs for the left side of an equation
-            items = [t for t in args.items if t.partition("@")[0] in items]
-        elif args.all:
-            items = [f"{i}{side}" for i in items for side in ("", "@lhs")]
+            wanted = [t for t in args.items if t.partition("@")[0] in items]
         else:
-            items = [
+            wanted = [
                 f"{i}{rng.choice(('', '@lhs'))}"
                 for i in rng.sample(items, min(args.per_chapter, len(items)))
             ]
-        work += [(chapter, item) for item in items]
-    print(f"seed {seed}: {len(work)} mutants in {len(chapters)} chapters", flush=True)
-    results = []
-    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        futures = [pool.submit(attempt, c, i, args.timeout) for c, i in work]
-        for future in futures:
-            chapter, item, outcome, detail = future.result()
-            results.append(
-                {
-                    "chapter": chapter.relative_to(ROOT).as_posix(),
-                    "item": item,
-                    "outcome": outcome,
-                    "detail": detail,
-                }
-            )
-            print(f"  {item}: {outcome} ({detail})", flush=True)
+        if wanted:
+            work.append((chapter, wanted))
+    print(f"seed {seed}: {len(work)} chapters", flush=True)
+    results, broken = [], []
+    # a fresh interpreter for each chapter, as a fresh kernel would be
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(args.jobs, mp_context=context, max_tasks_per_child=1) as pool:
+        futures = [(c, pool.submit(mutate_chapter, c, w, args.timeout)) for c, w in work]
+        for chapter, future in futures:
+            verdicts, error = future.result()
+            name = chapter.relative_to(ROOT).as_posix()
+            if error is not None:
+                broken.append(name)
+                print(f"{name} failed as printed: {error}", flush=True)
+            results += [{"chapter": name, **v} for v in verdicts]
     killed = sum(r["outcome"] == "killed" for r in results)
     print(f"{killed} of {len(results)} mutants killed by their own item")
     for r in results:
@@ -126,7 +143,9 @@ def main(argv=None):
     out = ROOT / "book" / "_build" / "mutation.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"seed": seed, "results": results}, indent=1) + "\n")
-    return 0 if killed == len(results) else 1
+    for name in broken:
+        print(f"  failed as printed: {name}")
+    return 0 if killed == len(results) and not broken else 1
 
 
 if __name__ == "__main__":

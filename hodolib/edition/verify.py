@@ -34,7 +34,9 @@ import numpy as np
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
+from hodolib.edition import mutation
 from hodolib.edition.ledger import catalogue_item
+from hodolib.edition.mutation import MUTATE_ENV
 
 #: MIME type of the verification records in the chapters' outputs.
 RECORD_MIME = "application/vnd.hodolib.record+json"
@@ -165,17 +167,11 @@ def transcribe(
             f"; OCR repaired: the seed shows {r['seed']!r}, typed {r['typed']!r} ({r['why']})"
         )
     _emit(record, html_body=_math_html(latex, caption))
+    mutation.branch(item_id)  # the mutation test forks here; see hodolib.edition.mutation
     target, _, side = os.environ.get(MUTATE_ENV, "").partition("@")
     if target == item_id:
         return mutant(expr, side=side or "rhs")
     return expr
-
-
-#: The environment variable naming the one item whose transcription is perturbed, as
-#: ``id`` or ``id@lhs`` (the side of an equation; the right by default): the mutation test
-#: of the ledger (``scripts/mutate.py``) sets it for one execution of a chapter, and that
-#: item's own derivation or check must then fail.
-MUTATE_ENV = "HODOLIB_MUTATE"
 
 
 def mutant(expr, side="rhs"):

@@ -82,6 +82,9 @@ parts:
           - file: altman/08c-parameter-variations
           - file: altman/08d-optimization-criteria
           - file: altman/08e-mass-state-and-curvature
+  - caption: Concordance
+    chapters:
+      - file: concordance
   - caption: Verification
     chapters:
       - file: verification

@@ -77,7 +77,8 @@ def mutate_chapter(chapter, wanted, timeout):
         print(f"  {v['item']}: {v['outcome']} ({v['detail']}; {v['seconds']} s)", file=out)
 
     with tempfile.TemporaryDirectory(prefix="hodolib-mutants-") as figures:
-        os.environ["HODOLIB_FIGURE_DIR"] = figures  # the book's figures stay as built
+        # the book's figures stay as built; panels kept beside the figures stay in here too
+        os.environ["HODOLIB_FIGURE_DIR"] = os.path.join(figures, "figures")
         os.environ["MPLBACKEND"] = "Agg"
         start = time.perf_counter()
         verdicts, error = execute_chapter(chapter, wanted, timeout=timeout, progress=progress)

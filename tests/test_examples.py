@@ -34,7 +34,7 @@ def outputs():
 
 
 def test_every_example_is_a_catalogue_item_with_a_description_and_a_line():
-    assert len(examples.EXAMPLES) == 5 + 7 + 15 + 6 + 1 + 9
+    assert len(examples.EXAMPLES) == 5 + 7 + 15 + 6 + 1 + 9 + 3
     for key, ex in examples.EXAMPLES.items():
         assert catalogue_item(key)["kind"] == "example"
         assert ex.id == key and ex.description.strip() and "\n" not in ex.description

@@ -12,6 +12,8 @@
 - :mod:`hodolib.busemann.orbit_variation` -- the elements' rates during an impulse;
 - :mod:`hodolib.busemann.multiple_impulse` -- the corner condition and the multiple-impulse
   construction;
+- :mod:`hodolib.busemann.maneuver_cost` -- the cost of a maneuver read off the
+  configuration space: to first order from the metric body, exactly along the path;
 - :mod:`hodolib.busemann.transfers` -- the references: the characteristic velocity of a
   burn, escape, the classical transfers between circles, Lawden's primer.
 """

@@ -23,7 +23,9 @@ kind of example:
   in time state space (Altman 5.3, 5.5);
 - :mod:`hodolib.examples.altman_areal` -- the areal map of O1 (Altman 6.2-6.4);
 - :mod:`hodolib.examples.altman_transfers` -- the family of powered transfers on which the
-  criteria of Altman 8.5 are explored.
+  criteria of Altman 8.5 are explored;
+- :mod:`hodolib.examples.concordance` -- one orbit and one impulse in the three reports'
+  pictures: Altman's hodographs, Culp's configuration space, Eades's relative motion.
 
 Every example is registered under its catalogue id
 (:data:`hodolib.examples.registry.EXAMPLES`) and returns a
@@ -61,6 +63,7 @@ from hodolib.examples import (  # noqa: F401
     altman_powered,
     altman_transfers,
     altman_transforms,
+    concordance,
     culp,
     eades_exact_intercept,
     eades_impulse,

@@ -18,6 +18,8 @@
 - :mod:`hodolib.relative.equal_period` -- two particles released together at a node on
   orbits of equal period, and their exact relative motion (Chapter VII);
 - :mod:`hodolib.relative.cusps` -- where the traces of that motion have cusps;
+- :mod:`hodolib.relative.hodograph_difference` -- the relative state as the difference of
+  two orbits' velocity hodographs, turned into the rotating frame;
 - :mod:`hodolib.relative.range_rate` -- range and range-rate of a relative state history;
 - :mod:`hodolib.relative.reference_cases` -- the unit states and thrusts, scaled to a
   separation, that the thrusting checks share;

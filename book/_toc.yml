@@ -63,12 +63,14 @@ parts:
           - file: altman/01f-osculating-hodographs
           - file: altman/01g-powered-hodographs
           - file: altman/02a-variational-formulation
+          - file: altman/02a2-transversality-and-canonical-equations
           - file: altman/02b-extremal-conditions
           - file: altman/03-genesis
           - file: altman/03b-time-and-mass-loci
           - file: altman/04a-orbital-hodographs
           - file: altman/04b-direct-transforms
           - file: altman/04c-inverse-transforms
+          - file: altman/04c2-research-notes
           - file: altman/05a-time-state
           - file: altman/05b-time-locus-transformation
           - file: altman/05c-hodograph-from-time-locus

@@ -124,8 +124,9 @@ def altman_point_functions(n=10**6):
         position_map,
         velocity_map,
     )
+    from hodolib.hodograph.field_variations import propagate_variations
     from hodolib.hodograph.inverse_transforms import it3_acceleration_to_position
-    from hodolib.hodograph.time_laws import elapsed_time
+    from hodolib.hodograph.loci import time_since_periapsis
     from hodolib.hodograph.trajectory_field import acceleration_hodograph_frame
     from hodolib.numerics.plane_curves import curvature, parametric_arc_length
 
@@ -139,7 +140,7 @@ def altman_point_functions(n=10**6):
     d1 = np.stack([np.cos(phi), np.sin(phi)], -1)
     d2 = np.stack([-np.sin(phi), np.cos(phi)], -1)
     calls = {
-        "time law (5-3)": lambda: elapsed_time(1.0, 0.5, phi),
+        "time law (5-3)": lambda: time_since_periapsis(1.0, 0.5, phi),
         "DT1": lambda: dt1_position_to_velocity(z, tangent),
         "DT2": lambda: dt2_velocity_to_acceleration(w, tangent),
         "IT3": lambda: it3_acceleration_to_position(q),
@@ -147,6 +148,7 @@ def altman_point_functions(n=10**6):
         "acceleration hodograph frame": lambda: acceleration_hodograph_frame(1.0, 0.5, phi),
         "curvature": lambda: curvature(d1, d2),
         "arc length": lambda: parametric_arc_length(d1, phi),
+        "variations of Fig. 8-11": lambda: propagate_variations(1.0, 0.5, phi, 1e-3, 2e-3, 1e-3),
     }
     out = {}
     for name, call in calls.items():

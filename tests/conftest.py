@@ -13,6 +13,19 @@ if os.environ.get("CI"):
     settings.load_profile("ci")
 
 ROOT = Path(__file__).resolve().parents[1]
+
+#: The front matter of a MyST-Markdown notebook, for the tiny chapters the tests write.
+NOTEBOOK_HEADER = """---
+jupytext:
+  text_representation:
+    extension: .md
+    format_name: myst
+kernelspec:
+  display_name: Python 3
+  language: python
+  name: python3
+---
+"""
 BUILD = ROOT / "book" / "_build"
 HTML = BUILD / "html"
 LEDGER = BUILD / "ledger.json"

@@ -2,24 +2,29 @@
 
 import numpy as np
 import pytest
+import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from hodolib.hodograph import hodograph_parameters, hodograph_state, polar_unit_vectors
 from hodolib.hodograph.acceleration import (
-    PERIAPSIS_ARC,
     acceleration_hodograph_derivatives,
     acceleration_hodograph_points,
     acceleration_hodograph_radius,
     apsidal_acceleration,
     apsidal_rate,
     ballistic_polar_acceleration,
+    polar_acceleration,
+)
+from hodolib.hodograph.reference_cases import (
+    PERIAPSIS_ARC,
+    POWERED_ARC,
     measured_kinematics,
     measured_program_kinematics,
     periapsis_arc_states,
-    polar_acceleration,
+    powered_states,
+    thrust_acceleration,
 )
-from hodolib.hodograph.reference_cases import POWERED_ARC, powered_states, thrust_acceleration
 from hodolib.numerics.differences import central_difference
 from hodolib.numerics.plane_curves import curvature
 from hodolib.twobody.integrator import two_body_acceleration
@@ -124,3 +129,59 @@ def test_program_kinematics_with_mass_flow():
     np.testing.assert_allclose(polar, np.stack([k["A_r"], k["A_nu"]], -1), atol=1e-8)
     with pytest.raises(ValueError, match="later than"):
         measured_program_kinematics(r0, v0, 1.0, program, [0.001, 1.0], 1e-3, 5e-3)
+
+
+def test_integral_flight_measures_the_thrust_it_flies():
+    from hodolib.hodograph.reference_cases import (
+        RXT,
+        RXV,
+        TDV,
+        flight_point_values,
+        flight_quadratures,
+        measured_integral_flight,
+    )
+
+    f = measured_integral_flight("S1", samples=9)
+    k = f["values"]
+    # the thrust implied by the measured acceleration is the program's, across a staging
+    np.testing.assert_allclose(k["thrust_fd"], k["tvec"], atol=1e-7)
+    # the torque moves the angular momentum: d(r x V)/dt = (r x T)/m
+    np.testing.assert_allclose(k[RXV + "dot"], k[RXT] / k["m"], atol=1e-9)
+    # the power moves the energy: V**2 - 2 mu/r = h_0 + 2 int (T . V)/m dt
+    tau = sp.Symbol("tau")
+    power = sp.Function(TDV)(tau) / sp.Function("m")(tau)
+    _, q = flight_quadratures(sp.Integral(power, (tau, 0, sp.Symbol("t"))), f)
+    b0 = flight_point_values(f, np.array([0.0]))
+    h0 = b0["V"][0] ** 2 - 2 / b0["r"][0]
+    np.testing.assert_allclose(k["V"] ** 2 - 2 / k["r"], h0 + 2 * q["quadrature_0"], atol=1e-11)
+    with pytest.raises(ValueError, match="case must be one of"):
+        measured_integral_flight("P9")
+
+
+def test_state_rates_give_the_apsidal_acceleration():
+    from hodolib.hodograph.reference_cases import measured_state_rates, program_states
+    from hodolib.hodograph.thrust import constant_angle
+
+    r0, v0 = hodograph_state(1.0, 0.5, 0.0, 1.0)
+    program = constant_angle(0.02, 0.3, 1.0)
+    k = measured_state_rates(
+        program_states(r0, v0, 1.0, program), np.linspace(0.5, 4.0, 8), program
+    )
+    rates = [k[s] for s in ("C", "R", "phi", "Cdot", "Rdot", "Psidot", "nudot")]
+    np.testing.assert_allclose(
+        apsidal_acceleration(*rates), np.stack([k["xddot"], k["yddot"]], -1), atol=1e-8
+    )
+    np.testing.assert_allclose(k["m"], 1.0 - 0.02 * k["t"], rtol=1e-12)
+    np.testing.assert_allclose(k["int_dm"], k["m"] - 1.0, atol=1e-10)
+    np.testing.assert_allclose(np.hypot(k["T_x"], k["T_y"]), 0.02, atol=1e-8)
+
+
+def test_extremal_arc_keeps_its_hamiltonian():
+    from hodolib.hodograph.reference_cases import EXTREMAL_ARCS, measured_extremal_arc
+
+    k = measured_extremal_arc("burn on O1", np.linspace(0.1, 3.1, 5))
+    np.testing.assert_allclose(k["dH/dt"], 0.0, atol=1e-8)
+    np.testing.assert_allclose(k["H"], k["K"], atol=1e-10)
+    assert k["epsilon"] == EXTREMAL_ARCS["burn on O1"][2]
+    with pytest.raises(ValueError, match="case must be one of"):
+        measured_extremal_arc("burn", [0.5])

@@ -12,10 +12,10 @@ from hodolib.hodograph.areal import (
     fit_cassini_oval,
     integrated_areal_map,
     oval_extremes,
-    polygon_area,
     sampled_areal_map,
 )
 from hodolib.hodograph.parameters import hodograph_state
+from hodolib.numerics.polylines import polygon_area
 from hodolib.twobody.conics import mean_to_eccentric
 
 
@@ -105,7 +105,6 @@ def test_oval_fits_recover_true_ovals_and_reject_the_locus():
         (lambda: areal_map_point(1.0, 0.0, 0.1), "R/C must lie in \\(0, 1\\)"),
         (lambda: areal_map_point(-1.0, 0.5, 0.1), "C must"),
         (lambda: areal_parameters(1.0, 0.5, np.nan), "E must be finite"),
-        (lambda: polygon_area([[0.0, 0.0], [1.0, 0.0]]), "n >= 3"),
         (lambda: fit_cassini_oval([0.0] * 3, [1.0] * 3), "at least 8"),
         (lambda: oval_extremes(1.0, 1.0), "R/C must lie in \\(0, 1\\)"),
         (lambda: integrated_areal_map(1.0, 0.0), "R/C must lie in \\(0, 1\\)"),

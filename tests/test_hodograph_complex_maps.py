@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-import sympy as sp
 
 from hodolib.hodograph.complex_maps import (
     acceleration_argument,
@@ -10,7 +9,6 @@ from hodolib.hodograph.complex_maps import (
     dt1_position_to_velocity,
     dt2_velocity_to_acceleration,
     dt3_position_to_acceleration,
-    equation_parts,
     flight_path_angle,
     lifted_angle,
     position_map,
@@ -115,14 +113,6 @@ def test_lifted_angle():
         lifted_angle(np.array([-3.0, 0.1]), np.array([3.0, 2 * np.pi])),
         [-3.0 + 2 * np.pi, 0.1 + 2 * np.pi],
     )
-
-
-def test_equation_parts():
-    x, y = sp.symbols("x y", real=True)
-    z = sp.Symbol("z")
-    re, im = equation_parts(sp.Eq(z, (x + sp.I * y) * sp.exp(sp.I * x)), [z])
-    assert sp.simplify(re.rhs - (x * sp.cos(x) - y * sp.sin(x))) == 0
-    assert sp.simplify(im.rhs - (x * sp.sin(x) + y * sp.cos(x))) == 0
 
 
 @pytest.mark.parametrize(

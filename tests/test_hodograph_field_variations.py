@@ -4,7 +4,6 @@ import time
 
 import numpy as np
 import pytest
-import sympy as sp
 
 from hodolib.hodograph.acceleration import (
     acceleration_hodograph_derivatives,
@@ -12,11 +11,8 @@ from hodolib.hodograph.acceleration import (
 )
 from hodolib.hodograph.field_variations import (
     ballistic_hodograph_curvature,
-    complex_sides,
-    half_angle_form,
     intrinsic_partials,
     log_mass_rate,
-    path_integrals,
     polar_partials,
     propagate_variations,
     swept_area,
@@ -90,29 +86,6 @@ def test_swept_area_of_a_sector():
     radius = np.stack([np.linspace(1.0, 0.0, 3), np.zeros(3)], -1)
     ray = np.stack([np.linspace(0.0, np.cos(1.0), 3), np.linspace(0.0, np.sin(1.0), 3)], -1)
     assert np.isclose(swept_area(np.concatenate([radius, ray[1:]]), arc), 0.5, rtol=1e-6)
-
-
-def test_path_integrals_and_complex_sides():
-    t = np.linspace(0.0, 1.0, 201)
-    x, y = sp.symbols("x y", real=True)
-    out = path_integrals(sp.I * sp.Integral(y, x), {"y": t}, {"x": 2 * t}, t)
-    assert np.isclose(out[-1], 2j / 3)
-    lhs, rhs = complex_sides(sp.Eq(x, sp.I * y), {"x": 1j, "y": 1.0})
-    assert np.allclose(lhs, rhs)
-
-
-def test_half_angle_form_makes_curvature_forms_rational():
-    C, R, mu, V_r, V_nu, rho = sp.symbols("C R mu V_r V_nu rho", positive=True)
-    phi, th = sp.symbols("phi theta", real=True)
-    names = dict(C=C, R=R, phi=phi, V_r=V_r, V_nu=V_nu, rho=rho, theta=th, mu=mu)
-    Vn = C + R * sp.cos(phi)
-    a = (
-        mu
-        * (Vn**2 + 2 * R * sp.cos(phi) * Vn + 6 * R**2 * sp.sin(phi) ** 2)
-        / (C**2 * Vn * (Vn**2 + 4 * R**2 * sp.sin(phi) ** 2) ** sp.Rational(3, 2))
-    )
-    b = sp.cos(th) ** 3 / rho * (1 + sp.cot(phi) * sp.tan(th) + sp.Rational(3, 2) * sp.tan(th) ** 2)
-    assert sp.simplify(half_angle_form(a - b, **names)) == 0
 
 
 def test_million_points_in_half_a_second():

@@ -17,16 +17,16 @@ def test_elapsed_time_against_integration(e):
     C = np.sqrt(mu / p)
     limit = np.pi if e < 1 else 0.8 * np.arccos(-1 / e)
     phi = np.linspace(-limit + 0.05, limit - 0.05, 9)
-    t = time_laws.elapsed_time(C, e * C, phi, mu)
+    t = loci.time_since_periapsis(C, e * C, phi, mu)
     r, _ = integrate_two_body(*perifocal_state(p, e, 0.0, mu), t, mu)
     np.testing.assert_allclose(np.arctan2(r[:, 1], r[:, 0]), phi, atol=1e-8)
 
 
 def test_parabola_is_the_limit():
     phi = np.linspace(-2.5, 2.5, 11)
-    par = time_laws.elapsed_time(1.0, 1.0, phi)
+    par = loci.time_since_periapsis(1.0, 1.0, phi)
     for R in (1 - 1e-7, 1 + 1e-7):
-        np.testing.assert_allclose(time_laws.elapsed_time(1.0, R, phi), par, atol=1e-5)
+        np.testing.assert_allclose(loci.time_since_periapsis(1.0, R, phi), par, atol=1e-5)
 
 
 @settings(max_examples=40, deadline=None)
@@ -34,12 +34,9 @@ def test_parabola_is_the_limit():
 def test_true_and_eccentric_forms_agree_over_revolutions(e, phi, mu):
     C = 1.1
     E = true_to_eccentric(phi, e)
-    a = time_laws.elapsed_time(C, e * C, phi, mu)
+    a = loci.time_since_periapsis(C, e * C, phi, mu)
     b = time_laws.elapsed_time_eccentric(C, e * C, E, mu)
     np.testing.assert_allclose(a, b, rtol=1e-10, atol=1e-10)
-    np.testing.assert_allclose(
-        a, loci.time_since_periapsis(C, e * C, phi, mu), rtol=1e-9, atol=1e-10
-    )
 
 
 def test_conic_form_is_the_hodograph_form():
@@ -48,7 +45,7 @@ def test_conic_form_is_the_hodograph_form():
         p = a * (1 - e**2)
         C = np.sqrt(1 / p)
         np.testing.assert_allclose(
-            time_laws.elapsed_time_conic(a, e, phi), time_laws.elapsed_time(C, e * C, phi)
+            time_laws.elapsed_time_conic(a, e, phi), loci.time_since_periapsis(C, e * C, phi)
         )
 
 
@@ -61,8 +58,8 @@ def test_period_and_polar_slope():
     phi = np.linspace(-3, 3, 13)
     h = 1e-5
     rate = (
-        time_laws.elapsed_time(C, e * C, phi + h, mu)
-        - time_laws.elapsed_time(C, e * C, phi - h, mu)
+        loci.time_since_periapsis(C, e * C, phi + h, mu)
+        - loci.time_since_periapsis(C, e * C, phi - h, mu)
     ) / (2 * h)
     np.testing.assert_allclose(time_laws.polar_slope(C, e * C, phi, mu), rate, rtol=1e-8)
 
@@ -95,7 +92,7 @@ def test_errors_name_the_bad_value():
     with pytest.raises(ValueError, match="R/C must lie in"):
         time_laws.orbital_period(1.0, 1.2)
     with pytest.raises(ValueError, match="hyperbola"):
-        time_laws.elapsed_time(1.0, 2.0, 2.2)
+        loci.time_since_periapsis(1.0, 2.0, 2.2)
     with pytest.raises(ValueError, match="parabola has no eccentric"):
         time_laws.elapsed_time_eccentric(1.0, 1.0, 0.5)
     with pytest.raises(ValueError, match="P must lie"):
@@ -109,6 +106,6 @@ def test_errors_name_the_bad_value():
 def test_vectorised_shapes():
     C = np.array([1.0, 1.0, 1.0])
     R = np.array([0.5, 1.0, 2.0])
-    out = time_laws.elapsed_time(C, R, 0.5)
+    out = loci.time_since_periapsis(C, R, 0.5)
     assert out.shape == (3,)
     assert np.all(np.diff(out) < 0)  # a faster conic reaches phi = 0.5 sooner

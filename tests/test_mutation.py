@@ -6,20 +6,9 @@ import subprocess
 import sys
 import textwrap
 
-HEADER = """\
----
-jupytext:
-  text_representation:
-    extension: .md
-    format_name: myst
-kernelspec:
-  display_name: Python 3
-  language: python
-  name: python3
----
+from conftest import NOTEBOOK_HEADER
 
-# A chapter with one sound item, one hollow check and one check by proxy
-"""
+HEADER = NOTEBOOK_HEADER + "\n# One sound item, one hollow check and one check by proxy\n"
 
 CELLS = [
     """\

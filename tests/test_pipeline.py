@@ -8,21 +8,13 @@ import sys
 
 import pytest
 
-from conftest import ROOT
+from conftest import NOTEBOOK_HEADER, ROOT
 
 pytestmark = pytest.mark.book
 
-HEADER = """---
-jupytext:
-  text_representation:
-    extension: .md
-    format_name: myst
-kernelspec:
-  display_name: Python 3
-  language: python
-  name: python3
----
-# A chapter
+HEADER = (
+    NOTEBOOK_HEADER
+    + """# A chapter
 
 {prose}
 
@@ -36,6 +28,7 @@ V.check(
 )
 ```
 """
+)
 
 
 def make_book(path, reference=1.0, prose="Some prose."):

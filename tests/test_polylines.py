@@ -1,9 +1,9 @@
-"""Self-crossings of plane polylines."""
+"""Self-crossings of plane polylines and the areas of closed ones."""
 
 import numpy as np
 import pytest
 
-from hodolib.numerics.polylines import self_crossings
+from hodolib.numerics.polylines import polygon_area, self_crossings
 
 
 def trochoid(ratio, turns=2, n=801):
@@ -37,3 +37,27 @@ def test_shared_vertices_and_touching_ends_are_not_crossings():
 def test_bad_paths_raise(path, message):
     with pytest.raises(ValueError, match=message):
         self_crossings(path)
+
+
+def test_polygon_area_of_inscribed_polygons():
+    """A regular n-gon inscribed in the unit circle has the area (n / 2) sin(2 pi / n)."""
+    for n in (3, 4, 17, 1000):
+        t = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
+        ring = np.stack([np.cos(t), np.sin(t)], -1)
+        assert polygon_area(ring) == pytest.approx(n / 2 * np.sin(2 * np.pi / n), rel=1e-13)
+        assert polygon_area(ring[::-1]) == pytest.approx(-n / 2 * np.sin(2 * np.pi / n))
+
+
+def test_polygon_area_is_vectorised():
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    areas = polygon_area(np.stack([square, 2.0 * square, square[::-1]]))
+    np.testing.assert_allclose(areas, [1.0, 4.0, -1.0])
+
+
+@pytest.mark.parametrize(
+    "points, message",
+    [([[0.0, 0.0], [1.0, 0.0]], "n >= 3"), ([[0.0, 0.0], [1.0, np.nan], [0.0, 1.0]], "finite")],
+)
+def test_polygon_area_names_bad_points(points, message):
+    with pytest.raises(ValueError, match=message):
+        polygon_area(points)

@@ -80,18 +80,10 @@ def save_panel(fig, name, *, equal_aspect=False, show=True):
     >>> save_panel(fig, "line", show=False).name
     'line.png'
     """
-    import json
-
-    import matplotlib.pyplot as plt
-
-    from hodolib.edition.figure_layout import layout_problems
-    from hodolib.edition.plotting import save_figure
+    from hodolib.edition.plotting import save_and_read
 
     path = panel_path(name)
-    png = save_figure(fig, path, equal_aspect=equal_aspect)
-    plt.close(fig)
-    layout = json.loads(path.with_suffix(".layout.json").read_text(encoding="utf-8"))
-    problems = layout_problems(layout, equal_aspect=equal_aspect)
+    png, problems = save_and_read(fig, path, equal_aspect=equal_aspect)
     if problems:
         raise ValueError(f"{name}: the panel does not read cleanly: " + "; ".join(problems))
     if show:

@@ -13,14 +13,10 @@ from hodolib.edition.drawing import direction_arrows, label_points, legend_clear
 from hodolib.edition.plotting import draw_angle
 from hodolib.hodograph.loci import archimedes_spiral, equal_period_spiral, time_locus
 from hodolib.hodograph.parameters import hodograph_state
+from hodolib.numerics.plane_curves import circle_points
 from hodolib.twobody.validation import positive
 
 __all__ = ["circular_time_locus_figure", "elliptic_time_locus_figure"]
-
-
-def _ring(radius, n=361):
-    a = np.linspace(0.0, 2 * np.pi, n)
-    return radius * np.cos(a), radius * np.sin(a)
 
 
 def circular_time_locus_figure(
@@ -70,7 +66,7 @@ def circular_time_locus_figure(
     fig, (axA, axB) = plt.subplots(
         1, 2, figsize=(10.0, 5.0), gridspec_kw={"width_ratios": [1, 2.2]}, layout="constrained"
     )
-    x, y = _ring(radius)
+    x, y = circle_points([0.0, 0.0], radius).T
     axA.plot(x, y, color="C0", lw=1.4)
     direction_arrows(axA, x, y, count=3, color="C0")
     pts = radius * np.stack([np.cos(marks[:4]), np.sin(marks[:4])], -1)

@@ -276,7 +276,7 @@ def summary_lines(ledger):
     Examples
     --------
     >>> print(summary_lines(build_ledger({}))[0])
-    culp      139 items: missing 139
+    culp      140 items: missing 140
     """
     lines = []
     for report in REPORTS:

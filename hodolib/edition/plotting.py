@@ -104,6 +104,38 @@ def save_figure(fig, path, *, equal_aspect=False):
     return png
 
 
+def save_and_read(fig, path, *, equal_aspect=False):
+    """Write ``fig`` (:func:`save_figure`), close it, and read its layout as a reader would.
+
+    Returns
+    -------
+    png : bytes
+        The file written.
+    problems : list of str
+        What does not read cleanly
+        (:func:`hodolib.edition.figure_layout.layout_problems`); empty if nothing.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt, tempfile, pathlib
+    >>> fig, ax = plt.subplots()
+    >>> _ = ax.plot([0, 1], [1, 0])
+    >>> png, problems = save_and_read(fig, pathlib.Path(tempfile.mkdtemp()) / "a.png")
+    >>> problems
+    []
+    """
+    import matplotlib.pyplot as plt
+
+    from hodolib.edition.figure_layout import layout_problems
+
+    png = save_figure(fig, path, equal_aspect=equal_aspect)
+    plt.close(fig)
+    layout = json.loads(Path(path).with_suffix(".layout.json").read_text(encoding="utf-8"))
+    return png, layout_problems(layout, equal_aspect=equal_aspect)
+
+
 def _rounded(x):
     """Floats to three decimals, so that the layout file does not churn in the last bits."""
     if isinstance(x, float):

@@ -25,7 +25,6 @@ ledger. Outside a notebook the records are kept in :data:`RECORDS` only.
 
 import base64
 import html
-import json
 import os
 import random
 import re
@@ -1060,21 +1059,14 @@ def figure(item_id, fig, *, parameters, equal_aspect=False):
     >>> os.path.exists(os.path.join(os.environ["HODOLIB_FIGURE_DIR"], "culp", "fig-1.png"))
     True
     """
-    from hodolib.edition.plotting import figure_path, save_figure
+    from hodolib.edition.plotting import figure_path, save_and_read
 
     item = catalogue_item(item_id)
     if item["kind"] != "fig":
         raise VerificationError(f"{item_id} is a {item['kind']}, not a figure")
     path = figure_path(item_id)
-    png = save_figure(fig, path, equal_aspect=equal_aspect)
-    import matplotlib.pyplot as plt
-
-    plt.close(fig)
     # the layout the test suite reads over the committed set, refused here as it is made
-    from hodolib.edition.figure_layout import layout_problems
-
-    layout = json.loads(path.with_suffix(".layout.json").read_text(encoding="utf-8"))
-    problems = layout_problems(layout, equal_aspect=equal_aspect)
+    png, problems = save_and_read(fig, path, equal_aspect=equal_aspect)
     if problems:
         raise VerificationError(
             f"{item_id}: the figure does not read cleanly ({path.name}): " + "; ".join(problems)

@@ -19,10 +19,10 @@ from hodolib.hodograph.areal import (
     fit_cartesian_oval,
     fit_cassini_oval,
     oval_extremes,
-    polygon_area,
     sampled_areal_map,
 )
 from hodolib.hodograph.parameters import hodograph_state
+from hodolib.numerics.polylines import polygon_area
 from hodolib.twobody.integrator import integrate_two_body
 
 __all__ = ["O1_AREAL", "areal_map_example"]

@@ -27,8 +27,7 @@ Modules
   hodograph circles and the circle measured through computed velocities;
 - :mod:`hodolib.hodograph.acceleration` -- the acceleration hodograph (Section 1.4):
   polar and apsidal acceleration components from the hodograph rates, the kinematic
-  constraint (1-72), the ballistic acceleration hodograph as a curve, and the measured
-  kinematics of its checks;
+  constraint (1-72), the ballistic acceleration hodograph as a curve;
 - :mod:`hodolib.hodograph.symbolic` -- the hodographic equations of powered flight,
   derived in sympy from Newton's law (Section 1.5), in time and in the true anomaly;
 - :mod:`hodolib.hodograph.thrust` -- thrust programs: magnitude, angle from the local
@@ -53,7 +52,10 @@ Modules
 - :mod:`hodolib.hodograph.inverse_transforms` -- the inverse transforms IT1-IT3 and the
   tangent angle of the acceleration hodograph;
 - :mod:`hodolib.hodograph.time_laws` -- the time laws, elliptic and hyperbolic (Section 5,
-  Table 5-1), the polar slope of the time locus and the pseudo-hodograph;
+  Table 5-1) in the eccentric anomaly and in conic parameters (the time since periapsis in
+  the true anomaly is :func:`~hodolib.hodograph.loci.time_since_periapsis`), the period,
+  the polar slope of the time locus, the involute-pedal construction and the
+  pseudo-hodograph;
 - :mod:`hodolib.hodograph.time_state` -- time state space: the orbit from its time locus,
   the perimetric time curve, intercept and rendezvous conditions;
 - :mod:`hodolib.hodograph.eccentric_anomaly` -- the report's constructions of the
@@ -68,9 +70,12 @@ Modules
 - :mod:`hodolib.hodograph.field_variations` -- the variations of the trajectory field's
   parameters (Section 8.4, Tables 8-1 to 8-3), the mass integrals and the curvature of the
   ballistic acceleration hodograph (8.7, 8.8);
-- :mod:`hodolib.hodograph.reference_cases` -- the reference orbits (near-circular to
-  hyperbolic) and the powered arc that the checks of Section 1 share, the kinematics
-  measured on them, and the evaluation of a transcribed equation on measured values.
+- :mod:`hodolib.hodograph.reference_cases` -- the book's reference cases and what is
+  measured on them: the reference orbits (near-circular to hyperbolic), the periapsis arc
+  and the powered arcs that the checks of Section 1 share, with their kinematics; the
+  flights of the generalised integrals (Section 1.7), the extremal arcs of Section 2 and
+  the state rates of Section 3; and the evaluation of a transcribed equation on measured
+  values.
 
 Units are any consistent set; ``mu`` defaults to 1.0 (canonical units). Angles in
 radians. Motion is counterclockwise (``l/m > 0``), as in the report.
@@ -84,6 +89,58 @@ from hodolib.hodograph.acceleration import (
     apsidal_rate,
     ballistic_polar_acceleration,
     polar_acceleration,
+)
+from hodolib.hodograph.areal import (
+    OvalFit,
+    areal_map_point,
+    areal_parameters,
+    fit_cartesian_oval,
+    fit_cassini_oval,
+    integrated_areal_map,
+    oval_extremes,
+    sampled_areal_map,
+)
+from hodolib.hodograph.complex_maps import (
+    acceleration_argument,
+    acceleration_map,
+    dt1_position_to_velocity,
+    dt2_velocity_to_acceleration,
+    dt3_position_to_acceleration,
+    flight_path_angle,
+    position_map,
+    velocity_argument,
+    velocity_map,
+)
+from hodolib.hodograph.eccentric_anomaly import (
+    Construction,
+    circle_construction,
+    projection_construction,
+)
+from hodolib.hodograph.families import (
+    apsidal_distances,
+    conic_family,
+    constant_radius_speed,
+    constant_speed_radius,
+    hodograph_family,
+    hodograph_to_semi_major,
+    semi_major_to_hodograph,
+)
+from hodolib.hodograph.field_variations import (
+    ballistic_hodograph_curvature,
+    constant_angle_transfer,
+    intrinsic_partials,
+    log_mass_rate,
+    polar_partials,
+    propagate_variations,
+    swept_area,
+    tangent_angle_prime,
+    transfer_measures,
+)
+from hodolib.hodograph.inverse_transforms import (
+    hodograph_tangent_angle,
+    it1_velocity_to_position,
+    it2_acceleration_to_velocity,
+    it3_acceleration_to_position,
 )
 from hodolib.hodograph.loci import (
     archimedes_spiral,
@@ -122,6 +179,27 @@ from hodolib.hodograph.powered import (
 )
 from hodolib.hodograph.symbolic import hodograph_symbols, in_true_anomaly, powered_state_equations
 from hodolib.hodograph.thrust import ThrustProgram, coast, constant_angle, retro, staged, tangential
+from hodolib.hodograph.time_laws import (
+    PseudoHodograph,
+    circle_involute,
+    elapsed_time_conic,
+    elapsed_time_eccentric,
+    involute_pedal_spiral,
+    orbital_period,
+    polar_slope,
+    pseudo_hodograph,
+    time_locus_transform,
+)
+from hodolib.hodograph.time_state import (
+    hodograph_from_apsidal_slopes,
+    hodograph_from_time_locus,
+    intercept_time_gap,
+    isochrone_position,
+    orbit_crossings,
+    passage_time,
+    perimetric_arc_length,
+    perimetric_time_curve,
+)
 from hodolib.hodograph.velocity import (
     apsidal_unit_vectors,
     fit_circle,
@@ -134,26 +212,52 @@ from hodolib.hodograph.velocity import (
 )
 
 __all__ = [
+    "acceleration_argument",
     "acceleration_hodograph_derivatives",
     "acceleration_hodograph_points",
     "acceleration_hodograph_radius",
+    "acceleration_map",
     "angular_momentum_constant",
     "apsidal_acceleration",
+    "apsidal_distances",
     "apsidal_rate",
     "apsidal_unit_vectors",
     "archimedes_spiral",
+    "areal_map_point",
+    "areal_parameters",
+    "ballistic_hodograph_curvature",
     "ballistic_polar_acceleration",
+    "circle_construction",
+    "circle_involute",
     "coast",
+    "conic_family",
     "conic_to_hodograph",
     "constant_angle",
+    "constant_angle_transfer",
+    "constant_radius_speed",
+    "constant_speed_radius",
+    "Construction",
+    "dt1_position_to_velocity",
+    "dt2_velocity_to_acceleration",
+    "dt3_position_to_acceleration",
+    "elapsed_time_conic",
+    "elapsed_time_eccentric",
     "energy_constant",
     "equal_period_spiral",
+    "fit_cartesian_oval",
+    "fit_cassini_oval",
     "fit_circle",
+    "flight_path_angle",
     "generalised_integrals",
+    "hodograph_family",
+    "hodograph_from_apsidal_slopes",
+    "hodograph_from_time_locus",
     "hodograph_parameters",
     "hodograph_state",
     "hodograph_symbols",
+    "hodograph_tangent_angle",
     "hodograph_to_conic",
+    "hodograph_to_semi_major",
     "hodographic_rates",
     "HodographicFlight",
     "HodographParameters",
@@ -164,25 +268,56 @@ __all__ = [
     "integrate_cartesian",
     "integrate_hodographic",
     "integrate_hodographic_phi",
+    "integrated_areal_map",
+    "intercept_time_gap",
+    "intrinsic_partials",
+    "involute_pedal_spiral",
+    "isochrone_position",
+    "it1_velocity_to_position",
+    "it2_acceleration_to_velocity",
+    "it3_acceleration_to_position",
+    "log_mass_rate",
     "mass_locus",
+    "orbit_crossings",
+    "orbital_period",
     "oriented_parameters",
     "oriented_state",
     "OrientedParameters",
     "osculating_hodograph",
+    "oval_extremes",
+    "OvalFit",
     "parameters_from_integrals",
+    "passage_time",
+    "perimetric_arc_length",
+    "perimetric_time_curve",
     "polar_acceleration",
     "polar_hodograph_circle",
+    "polar_partials",
+    "polar_slope",
     "polar_unit_vectors",
     "polar_velocity",
+    "position_map",
     "powered_state_equations",
     "PoweredFlight",
+    "projection_construction",
+    "propagate_variations",
+    "pseudo_hodograph",
+    "PseudoHodograph",
     "retro",
     "rotating_frame_velocity",
+    "sampled_areal_map",
+    "semi_major_to_hodograph",
     "staged",
+    "swept_area",
+    "tangent_angle_prime",
     "tangential",
     "thrust_vector",
     "ThrustProgram",
     "time_locus",
+    "time_locus_transform",
     "time_since_periapsis",
+    "transfer_measures",
+    "velocity_argument",
+    "velocity_map",
     "velocity_parameter_vectors",
 ]

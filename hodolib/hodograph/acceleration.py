@@ -24,29 +24,25 @@ points to the centre): a curve like Pascal's limacon ``k1 + k2 cos phi``, whose 
 squared. :func:`acceleration_hodograph_derivatives` gives its derivatives in ``phi`` for
 the plane-curve geometry of :mod:`hodolib.numerics.plane_curves`.
 
+The measurements that check these formulas on computed motions are in
+:mod:`hodolib.hodograph.reference_cases`.
+
 Vectors are returned with the components on the last axis.
 """
 
 import numpy as np
 
-from hodolib.hodograph.parameters import _hodograph_args, hodograph_parameters, hodograph_state
-from hodolib.hodograph.velocity import polar_unit_vectors
-from hodolib.numerics.differences import central_difference
+from hodolib.hodograph.parameters import _hodograph_args
 from hodolib.twobody.validation import finite, positive
 
 __all__ = [
-    "PERIAPSIS_ARC",
     "acceleration_hodograph_derivatives",
     "acceleration_hodograph_points",
     "acceleration_hodograph_radius",
     "apsidal_acceleration",
     "apsidal_rate",
     "ballistic_polar_acceleration",
-    "measured_kinematics",
-    "measured_program_kinematics",
-    "periapsis_arc_states",
     "polar_acceleration",
-    "reference_motions",
 ]
 
 
@@ -291,246 +287,3 @@ def acceleration_hodograph_derivatives(C, R, phi, Psi=0.0, mu=1.0):
     dq = d_rho[..., None] * u + rho[..., None] * n
     ddq = (dd_rho - rho)[..., None] * u + 2 * d_rho[..., None] * n
     return q, dq, ddq
-
-
-#: A powered arc through a periapsis, where the solved constraint (1-72B) is singular. The
-#: thrust of :data:`hodolib.hodograph.reference_cases.POWERED_ARC` from O1 at ``phi0``,
-#: for ``T`` time units, integrated at ``rtol = atol = tol``.
-PERIAPSIS_ARC = dict(C=1.0, R=0.5, phi0=-1.5, T=4.0, tol=5e-14)
-
-
-def periapsis_arc_states(t):
-    """States ``(r, v)`` of :data:`PERIAPSIS_ARC` at times ``t`` (DOP853).
-
-    Examples
-    --------
-    >>> r, v = periapsis_arc_states(np.array([0.0, 2.0]))
-    >>> hp = hodograph_parameters(r, v)
-    >>> bool(hp.phi[0] < 0 < hp.phi[1]), bool(hp.C[1] != hp.C[0])
-    (True, True)
-    """
-    from hodolib.hodograph.reference_cases import thrust_acceleration
-    from hodolib.twobody.integrator import integrate_two_body
-
-    a = PERIAPSIS_ARC
-    r0, v0 = hodograph_state(a["C"], a["R"], 0.0, a["phi0"])
-    return integrate_two_body(
-        r0, v0, t, acceleration=thrust_acceleration, rtol=a["tol"], atol=a["tol"]
-    )
-
-
-def _cached(states):
-    """The states of a motion, computed once for each array of times asked for."""
-    memo = {}
-
-    def states_at(times):
-        key = np.asarray(times, float).tobytes()
-        if key not in memo:
-            memo[key] = states(times)
-        return memo[key]
-
-    return states_at
-
-
-def _lifted(a, reference):
-    return reference + np.angle(np.exp(1j * (a - reference)))
-
-
-def measured_kinematics(states, t, h1, h2, mu=1.0, thrust=None):
-    """The quantities of the hodographic equations of motion, measured on a computed motion.
-
-    Extends :func:`hodolib.hodograph.reference_cases.polar_kinematics` with the hodograph
-    parameters of the osculating orbit and the apsidal axes, each measured without the
-    formulas of Section 1.4: ``C, R, Psi, phi`` from
-    :func:`hodolib.hodograph.parameters.hodograph_parameters` of the state; ``jbar_x``
-    the direction of the eccentricity vector, ``jbar_y`` that of ``R = V - C j_nu``; the
-    rotating coordinates ``x = r . j_x``, ``y = r . j_y`` and the
-    velocity components ``alpha = V . j_x``, ``beta = V . j_y``. Their rates are central
-    differences (fourth order) of these measurements along the motion, with the angles
-    made continuous.
-
-    Parameters
-    ----------
-    states : callable
-        ``states(t) -> (r, v)``, each of shape ``(len(t), 2)``; called once per array of
-        times.
-    t : array_like
-        Times at which to measure.
-    h1, h2 : float
-        Steps of the first and second differences.
-    mu : float, optional
-        Gravitational parameter.
-    thrust : callable, optional
-        ``thrust(t, r, v)``, the rest of the force model.
-
-    Returns
-    -------
-    dict
-        The values of :func:`hodolib.hodograph.reference_cases.polar_kinematics` and, by
-        symbol name, ``C, R, Psi, phi, x, y, alpha, beta``, their rates ``Cdot, ...,
-        betadot``, ``Psiddot, xddot, yddot``, the vectors ``jbar_x, jbar_y, jdot_x,
-        jdot_y, jdot_r, jdot_nu`` (shape (n, 2)), the apsidal components ``A_x, A_y`` of
-        the force model's acceleration and its magnitude ``A``.
-
-    Examples
-    --------
-    On the reference ellipse the hodograph parameters are constant and ``alpha = -C sin
-    phi``:
-
-    >>> from hodolib.twobody.conics import propagate_kepler
-    >>> r0, v0 = hodograph_state(1.0, 0.5, 0.0, 1.0)
-    >>> k = measured_kinematics(lambda tt: propagate_kepler(r0, v0, tt), np.array([0.5]),
-    ...                         2.5e-4, 1.5e-3)
-    >>> [round(float(k[s][0]), 9) + 0.0 for s in ("Cdot", "Rdot", "Psidot")]
-    [0.0, 0.0, 0.0]
-    >>> round(float(k["alpha"][0] + k["C"][0] * np.sin(k["phi"][0])), 12) + 0.0
-    0.0
-    """
-    from hodolib.hodograph.reference_cases import polar_kinematics
-
-    states = _cached(states)
-    t = finite("t", t)
-    k = polar_kinematics(states, t, h1, h2, mu, thrust=thrust)
-    first = hodograph_parameters(*states(t), mu)
-
-    def track(tt):
-        r, v = states(tt)
-        hp = hodograph_parameters(r, v, mu)
-        Psi, phi = _lifted(hp.Psi, first.Psi), _lifted(hp.phi, first.phi)
-        rn = np.linalg.norm(r, axis=-1, keepdims=True)
-        radial = np.sum(r * v, -1, keepdims=True)
-        e_vec = (np.sum(v * v, -1, keepdims=True) - mu / rn) * r - radial * v
-        j_x = e_vec / np.linalg.norm(e_vec, axis=-1, keepdims=True)
-        j_r, j_nu = polar_unit_vectors(np.arctan2(r[:, 1], r[:, 0]))
-        R_vec = v - hp.C[:, None] * j_nu
-        j_y = R_vec / np.linalg.norm(R_vec, axis=-1, keepdims=True)
-        scalars = [hp.C, hp.R, Psi, phi, np.sum(r * j_x, -1), np.sum(r * j_y, -1)]
-        scalars += [np.sum(v * j_x, -1), np.sum(v * j_y, -1)]
-        return np.concatenate([np.stack(scalars, -1), j_x, j_y, j_r, j_nu], -1)
-
-    base = track(t)
-    d1 = central_difference(track, t, h1)
-    d2 = central_difference(track, t, h2, derivative=2)
-    names = ["C", "R", "Psi", "phi", "x", "y", "alpha", "beta"]
-    k.update({n: base[:, i] for i, n in enumerate(names)})
-    k.update({n + "dot": d1[:, i] for i, n in enumerate(names)})
-    k.update(Psiddot=d2[:, 2], xddot=d2[:, 4], yddot=d2[:, 5])
-    k.update(jbar_x=base[:, 8:10], jbar_y=base[:, 10:12])
-    k.update(jdot_x=d1[:, 8:10], jdot_y=d1[:, 10:12], jdot_r=d1[:, 12:14], jdot_nu=d1[:, 14:16])
-    k.update(A_x=np.sum(k["acc"] * k["jbar_x"], -1), A_y=np.sum(k["acc"] * k["jbar_y"], -1))
-    k["A"] = np.linalg.norm(k["acc"], axis=-1)
-    return k
-
-
-def measured_program_kinematics(r0, v0, m0, program, t, h1, h2, mu=1.0, tol=1e-13):
-    """:func:`measured_kinematics` of a flight under a thrust program, with its mass.
-
-    The flight starts at ``t = 0`` from ``r0, v0, m0`` and is integrated by
-    :func:`hodolib.hodograph.powered.integrate_cartesian` (``rtol = atol = tol``) to each
-    array of times the differences ask for; the force model's thrust acceleration is
-    ``(T / m)(sin gamma j_r + cos gamma j_nu)`` with ``(T, gamma)`` from the program and
-    ``m`` the integrated mass.
-
-    Parameters
-    ----------
-    r0, v0 : array_like
-        Initial position and velocity, shape (2,).
-    m0 : float
-        Initial mass, > 0.
-    program : thrust program
-        See :mod:`hodolib.hodograph.thrust`; the times ``t - 2 h`` to ``t + 2 h`` must not
-        straddle one of its switch times (a difference across a corner is meaningless).
-    t : array_like
-        Increasing times, all later than ``2 max(h1, h2)``.
-    h1, h2, mu
-        As for :func:`measured_kinematics`.
-    tol : float, optional
-        Integration tolerances.
-
-    Returns
-    -------
-    dict
-        As :func:`measured_kinematics`, and ``m``, the mass at ``t``.
-
-    Examples
-    --------
-    >>> from hodolib.hodograph.thrust import tangential
-    >>> r0, v0 = hodograph_state(1.0, 0.5, 0.0, 1.0)
-    >>> k = measured_program_kinematics(r0, v0, 1.0, tangential(0.05, 1.0), [1.0, 2.0],
-    ...                                 1e-3, 5e-3)
-    >>> [round(float(m), 12) for m in k["m"]], bool(np.all(k["Cdot"] < 0))
-    ([0.95, 0.9], True)
-    """
-    from hodolib.hodograph.powered import integrate_cartesian
-
-    t = finite("t", t)
-    if t.ndim != 1 or np.any(t <= 2 * max(h1, h2)) or np.any(np.diff(t) <= 0):
-        raise ValueError(
-            f"t must be increasing and later than 2 max(h1, h2) = {2 * max(h1, h2):g}; got {t}"
-        )
-
-    @_cached
-    def flight(times):
-        return integrate_cartesian(
-            r0, v0, m0, program, np.r_[0.0, times], mu=mu, rtol=tol, atol=tol
-        )
-
-    def states(times):
-        f = flight(times)
-        return f.r[1:], f.v[1:]
-
-    def thrust(times, r, v):
-        m = flight(times).m[1:]
-        T, gamma = program(times, r, v, m)
-        j_r, j_nu = polar_unit_vectors(np.arctan2(r[:, 1], r[:, 0]))
-        return (T / m)[:, None] * (np.sin(gamma)[:, None] * j_r + np.cos(gamma)[:, None] * j_nu)
-
-    k = measured_kinematics(states, t, h1, h2, mu, thrust=thrust)
-    k["m"] = flight(t).m[1:]
-    return k
-
-
-def reference_motions():
-    """The measured motions of the checks of Section 1.4: five orbits and two powered arcs.
-
-    The five reference orbits of :data:`hodolib.hodograph.reference_cases.REFERENCE_ORBITS`
-    (Kepler's solution, steps ``h1 = 2.5e-4``, ``h2 = 1.5e-3``), with the true anomaly
-    ``phi_law`` of the conic's time law and its rate ``phidot_law``; the powered arc of
-    :data:`~hodolib.hodograph.reference_cases.POWERED_ARC` and :data:`PERIAPSIS_ARC` (41
-    samples, steps ``1e-3``, ``5e-3``).
-
-    Returns
-    -------
-    orbits : dict
-        :func:`~hodolib.hodograph.reference_cases.reference_orbit` by case.
-    motions : dict
-        :func:`measured_kinematics` by case: the orbits' names, ``"powered arc"`` and
-        ``"powered through periapsis"``.
-    """
-    from hodolib.hodograph.reference_cases import (
-        POWERED_ARC,
-        REFERENCE_ORBITS,
-        powered_states,
-        reference_orbit,
-        thrust_acceleration,
-    )
-    from hodolib.twobody.conics import mean_motion, mean_to_true, true_to_mean
-
-    orbits = {case: reference_orbit(case) for case in REFERENCE_ORBITS}
-    motions = {}
-    for case, o in orbits.items():
-        k = measured_kinematics(o["kepler"], o["t"], 2.5e-4, 1.5e-3, o["mu"])
-        n, m0 = mean_motion(o["p"], o["e"], o["mu"]), true_to_mean(o["phi0"], o["e"])
-
-        def time_law(times, n=n, m0=m0, e=o["e"]):
-            return np.unwrap(mean_to_true(m0 + n * times, e))
-
-        k.update(phi_law=time_law(o["t"]), phidot_law=central_difference(time_law, o["t"], 5e-4))
-        motions[case] = k
-    for case, states, span in (
-        ("powered arc", powered_states, POWERED_ARC["T"]),
-        ("powered through periapsis", periapsis_arc_states, PERIAPSIS_ARC["T"]),
-    ):
-        tt = np.linspace(0.0, span, 41)
-        motions[case] = measured_kinematics(states, tt, 1e-3, 5e-3, 1.0, thrust=thrust_acceleration)
-    return orbits, motions

@@ -40,7 +40,6 @@ __all__ = [
     "fit_cassini_oval",
     "integrated_areal_map",
     "oval_extremes",
-    "polygon_area",
     "sampled_areal_map",
 ]
 
@@ -189,36 +188,6 @@ def oval_extremes(C, R):
         "x_max": areal_map_point(C, R, E)[..., 0],
         "E_x_max": E,
     }
-
-
-def polygon_area(points):
-    """The signed area of a closed polygon (the shoelace formula).
-
-    Parameters
-    ----------
-    points : array_like
-        Shape ``(..., n, 2)``, the vertices in order (the last joined to the first), n >= 3.
-
-    Returns
-    -------
-    ndarray or float
-        Positive for counterclockwise vertices.
-
-    Examples
-    --------
-    >>> polygon_area([[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]])
-    2.0
-    >>> polygon_area([[0.0, 0.0], [1.0, 1.0]])
-    Traceback (most recent call last):
-    ...
-    ValueError: points must have shape (..., n, 2) with n >= 3; got (2, 2)
-    """
-    p = finite("points", points)
-    if p.ndim < 2 or p.shape[-1] != 2 or p.shape[-2] < 3:
-        raise ValueError(f"points must have shape (..., n, 2) with n >= 3; got {p.shape}")
-    x, y = p[..., 0], p[..., 1]
-    area = 0.5 * np.sum(x * np.roll(y, -1, axis=-1) - np.roll(x, -1, axis=-1) * y, axis=-1)
-    return float(area) if np.ndim(area) == 0 else area
 
 
 def sampled_areal_map(r, v, mu=1.0):

@@ -31,7 +31,7 @@ Units are any consistent set, ``mu`` 1 by default. Angles in radians.
 
 import numpy as np
 
-from hodolib.hodograph.parameters import _hodograph_args
+from hodolib.hodograph.parameters import _hodograph_args, _out
 from hodolib.numerics.differences import central_difference
 from hodolib.twobody.validation import complex_finite, finite, nonzero, positive
 
@@ -41,7 +41,6 @@ __all__ = [
     "dt1_position_to_velocity",
     "dt2_velocity_to_acceleration",
     "dt3_position_to_acceleration",
-    "equation_parts",
     "flight_path_angle",
     "lifted_angle",
     "position_map",
@@ -51,10 +50,6 @@ __all__ = [
     "velocity_argument",
     "velocity_map",
 ]
-
-
-def _out(x):
-    return x[()] if isinstance(x, np.ndarray) else x
 
 
 def _apsidal(Psi, shape):
@@ -474,44 +469,6 @@ def sampled_maps(states, t, h1, h2, mu=1.0, Psi=0.0):
         "yprime": dz[..., 1] / dz[..., 0],
         "vprime": dw[..., 1] / dw[..., 0],
     }
-
-
-def equation_parts(eq, complex_symbols=()):
-    """The real and imaginary parts of a complex sympy equation in real symbols.
-
-    Each symbol of ``complex_symbols`` (a complex map such as ``w``) is replaced by
-    ``Symbol(name + "_re") + I Symbol(name + "_im")``, so that every side can be evaluated
-    on measured real values; the other symbols must be real.
-
-    Parameters
-    ----------
-    eq : sympy.Eq
-    complex_symbols : sequence of sympy.Symbol
-
-    Returns
-    -------
-    list of sympy.Eq
-        ``[Eq(re lhs, re rhs), Eq(im lhs, im rhs)]``.
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> x, y = sp.symbols("x y", real=True)
-    >>> z = sp.Symbol("z")
-    >>> equation_parts(sp.Eq(z, x + sp.I * y), [z])
-    [Eq(z_re, x), Eq(z_im, y)]
-    """
-    import sympy as sp
-
-    swap = {
-        s: sp.Symbol(f"{s.name}_re", real=True) + sp.I * sp.Symbol(f"{s.name}_im", real=True)
-        for s in complex_symbols
-    }
-    out = []
-    for part in (sp.re, sp.im):
-        sides = [sp.expand_complex(part(sp.sympify(side).subs(swap))) for side in (eq.lhs, eq.rhs)]
-        out.append(sp.Eq(*sides, evaluate=False))
-    return out
 
 
 def lifted_angle(angle, reference):

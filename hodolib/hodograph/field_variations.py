@@ -29,16 +29,14 @@ import numpy as np
 from hodolib.hodograph.acceleration import acceleration_hodograph_derivatives
 from hodolib.hodograph.parameters import hodograph_parameters
 from hodolib.numerics.plane_curves import parametric_arc_length
+from hodolib.numerics.polylines import polygon_area
 from hodolib.twobody.validation import finite, in_range, positive, vectors
 
 __all__ = [
     "ballistic_hodograph_curvature",
-    "complex_sides",
     "constant_angle_transfer",
-    "half_angle_form",
     "intrinsic_partials",
     "log_mass_rate",
-    "path_integrals",
     "polar_partials",
     "propagate_variations",
     "swept_area",
@@ -248,18 +246,34 @@ def propagate_variations(C, R, phi, dC, dR, dphi, mu=1.0):
     >>> bool(abs(d["d_rho"] - (rho(1.001, 0.5, 1.0) - rho(1.0, 0.5, 1.0))) < 1e-5)
     True
     """
-    b = polar_partials(C, R, phi, mu)
-    dC, dR, dphi = (finite(n, x) for n, x in (("dC", dC), ("dR", dR), ("dphi", dphi)))
     C, R, phi, V = _orbit(C, R, phi)
+    mu = positive("mu", mu)
+    dC, dR, dphi = (finite(n, x) for n, x in (("dC", dC), ("dR", dR), ("dphi", dphi)))
+    sphi, cphi = np.sin(phi), np.cos(phi)
+    if np.any(np.abs(sphi) < 1e-300):
+        bad = np.asarray(np.broadcast_to(phi, sphi.shape))[np.abs(sphi) < 1e-300].ravel()[0]
+        raise ValueError(
+            f"phi must not be a multiple of pi (cot phi is undefined); got {float(bad):g}"
+        )
+    # Tables 8-2 and 8-3 written out once: theta' enters only through tan theta' = 2 V_r / V
+    # and cos theta' = V / sqrt(den), so no inverse or direct trigonometry of theta' is needed
+    two_rs = 2 * R * sphi
+    den = V**2 + two_rs**2
     rho = C**2 * V**2 / mu
-    d_rho = b["rho_C"] * dC + b["rho_R"] * dR + b["rho_phi"] * dphi
-    d_theta = b["theta_C"] * dC + b["theta_R"] * dR + b["theta_phi"] * dphi
-    c = intrinsic_partials(rho, tangent_angle_prime(C, R, phi), phi)
-    d_kappa = c["kappa_rho"] * d_rho + c["kappa_theta"] * d_theta + c["kappa_phi"] * dphi
+    d_rho = 2 * C * V / mu * ((2 * C + R * cphi) * dC + C * cphi * dR - C * R * sphi * dphi)
+    d_theta = (2 * (R * (R + C * cphi)) * dphi - two_rs * dC + 2 * C * sphi * dR) / den
+    tan_t = two_rs / V
+    cos2 = V**2 / den
+    sin2 = two_rs**2 / den
+    cos_t = np.sqrt(cos2)
+    cot = cphi / sphi
+    kappa_rho = -(cos2 * cos_t) * (1 + cot * tan_t + 1.5 * tan_t**2) / rho**2
+    kappa_theta = cos_t / rho * (cot * (1 - 3 * sin2) - 1.5 * sin2 * tan_t)
+    kappa_phi = -tan_t * cos2 * cos_t / (sphi**2 * rho)
     return {
         "d_rho": d_rho,
         "d_theta": d_theta,
-        "d_kappa": d_kappa,
+        "d_kappa": kappa_rho * d_rho + kappa_theta * d_theta + kappa_phi * dphi,
         "d_s": np.sqrt(d_rho**2 + (rho * dphi) ** 2),
     }
 
@@ -339,9 +353,7 @@ def swept_area(powered, initial):
             "powered and initial must have shape (n, 2), n >= 2; "
             f"got {powered.shape}, {initial.shape}"
         )
-    loop = np.concatenate([powered, initial[::-1]])
-    x, y = loop[:, 0], loop[:, 1]
-    return float(abs(0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)))
+    return abs(polygon_area(np.concatenate([powered, initial[::-1]])))
 
 
 def transfer_measures(t, r, v, thrust_acceleration, mu=1.0, samples=2001):
@@ -415,156 +427,6 @@ def transfer_measures(t, r, v, thrust_acceleration, mu=1.0, samples=2001):
         "powered": q,
         "initial": initial,
     }
-
-
-def path_integrals(expr, values, rates, t):
-    """Evaluate a sympy expression whose ``Integral(f, x)`` parts are taken along a path.
-
-    Each indefinite integral ``Integral(f, x)`` of ``expr`` is read as the line integral
-    ``int f dx = int f (dx/dt) dt`` from ``t[0]`` along the sampled path (cumulative
-    Simpson rule, error ``O(h**4)``), ``f`` evaluated on ``values`` and ``dx/dt`` taken
-    from ``rates``; the rest of ``expr`` is evaluated on ``values``. Complex expressions
-    are evaluated in complex arithmetic.
-
-    Parameters
-    ----------
-    expr : sympy expression
-    values : dict
-        Symbol name -> samples at ``t`` (or scalars).
-    rates : dict
-        Name of each integration variable -> its rate ``dx/dt`` at ``t``.
-    t : array_like
-        Increasing times, shape ``(n,)``, ``n >= 3``.
-
-    Returns
-    -------
-    ndarray
-        Shape ``(n,)``; the integrals vanish at ``t[0]``.
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> x, y = sp.symbols("x y", real=True)
-    >>> tt = np.linspace(0.0, 1.0, 101)
-    >>> out = path_integrals(1 + sp.Integral(2 * y, x), {"y": tt}, {"x": np.ones_like(tt)}, tt)
-    >>> round(float(out[-1]), 12)
-    2.0
-    >>> path_integrals(sp.Integral(y, x), {"y": tt}, {}, tt)
-    Traceback (most recent call last):
-    ...
-    ValueError: no rate for the integration variable x
-    """
-    import sympy as sp
-    from scipy.integrate import cumulative_simpson
-
-    t = finite("t", t)
-    if t.ndim != 1 or len(t) < 3 or np.any(np.diff(t) <= 0):
-        raise ValueError(f"t must be increasing, shape (n,), n >= 3; got shape {t.shape}")
-    vals = dict(values)
-
-    def evaluate(e):
-        syms = sorted(e.free_symbols, key=str)
-        missing = [s.name for s in syms if s.name not in vals]
-        if missing:
-            raise ValueError(f"no value for the symbol {missing[0]}")
-        f = sp.lambdify(syms, e, "numpy")
-        out = f(*[np.asarray(vals[s.name]) for s in syms])
-        return np.broadcast_to(np.asarray(out, dtype=np.result_type(out, float)), t.shape)
-
-    replaced = {}
-    for k, integral in enumerate(sorted(expr.atoms(sp.Integral), key=str)):
-        if len(integral.limits) != 1 or len(integral.limits[0]) != 1:
-            raise ValueError(f"only indefinite integrals in one variable; got {integral}")
-        (x,) = integral.variables
-        if x.name not in rates:
-            raise ValueError(f"no rate for the integration variable {x.name}")
-        integrand = evaluate(integral.function) * np.asarray(rates[x.name])
-        name = f"_path_integral_{k}"
-        vals[name] = cumulative_simpson(integrand, x=t, initial=0.0)
-        replaced[integral] = sp.Symbol(name)
-    return evaluate(expr.xreplace(replaced))
-
-
-def complex_sides(eq, values):
-    """Both sides of a complex sympy equation on measured values, as ``(..., 2)`` arrays.
-
-    Every symbol takes its value from ``values`` (complex arrays allowed); the sides are
-    returned as their real and imaginary parts stacked on a last axis, ready for a
-    comparison.
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> z, a = sp.symbols("z a")
-    >>> lhs, rhs = complex_sides(sp.Eq(z, sp.I * a), {"z": np.array([2j]), "a": np.array([2.0])})
-    >>> lhs.tolist(), rhs.tolist()
-    ([[0.0, 2.0]], [[0.0, 2.0]])
-    """
-    import sympy as sp
-
-    out = []
-    for side in (eq.lhs, eq.rhs):
-        syms = sorted(side.free_symbols, key=str)
-        missing = [s.name for s in syms if s.name not in values]
-        if missing:
-            raise ValueError(f"no measured value for the symbol {missing[0]} of {eq}")
-        f = sp.lambdify(syms, side, "numpy")
-        out.append(np.asarray(f(*[np.asarray(values[s.name]) for s in syms]), complex))
-    lhs, rhs = np.broadcast_arrays(*out)
-    return [np.stack([x.real, x.imag], -1) for x in (lhs, rhs)]
-
-
-def half_angle_form(expr, *, C, R, phi, V_r, V_nu, rho, theta, mu):
-    """An expression of the acceleration hodograph made rational, for sympy comparisons.
-
-    The curvature forms of Sections 8.4 and 8.8 mix ``C, R, phi``, the velocity
-    components ``V_r = R sin phi``, ``V_nu = C + R cos phi``, the polar ``rho = (C
-    V_nu)**2 / mu`` and the tangent angle ``tan theta' = 2 V_r / V_nu``; sympy proves their
-    equality slowly through square roots and inverse tangents. Written in ``C``, a positive
-    ``V_p = V_nu`` (the radius is positive) and the half-angle variable ``k > 0`` of
-    ``theta'`` (``tan theta' = (k**2 - 1) / (2 k)``, ``cos theta' = 2 k / (k**2 + 1)``),
-    every form is rational in them, and square roots of perfect squares are taken.
-
-    Parameters
-    ----------
-    expr : sympy expression or Eq
-    C, R, phi, V_r, V_nu, rho, theta, mu : sympy.Symbol
-        The symbols the expression uses for these quantities.
-
-    Returns
-    -------
-    sympy expression or Eq
-        In ``C``, ``mu``, ``V_p`` and ``k`` (positive symbols of those names).
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> C, R, mu, V_r, V_nu, rho = sp.symbols("C R mu V_r V_nu rho", positive=True)
-    >>> phi, th = sp.symbols("phi theta", real=True)
-    >>> names = dict(C=C, R=R, phi=phi, V_r=V_r, V_nu=V_nu, rho=rho, theta=th, mu=mu)
-    >>> half_angle_form(sp.tan(th) - 2 * R * sp.sin(phi) / (C + R * sp.cos(phi)), **names)
-    0
-    """
-    import sympy as sp
-
-    k, Vp = sp.symbols("k V_p", positive=True)
-    e = expr.subs({sp.cot(phi): (V_nu - C) / V_r})
-    e = e.subs({sp.sin(phi): V_r / R, sp.cos(phi): (V_nu - C) / R})
-    e = e.subs(
-        {
-            sp.cos(theta): 2 * k / (k**2 + 1),
-            sp.tan(theta): (k**2 - 1) / (2 * k),
-            sp.sec(theta): (k**2 + 1) / (2 * k),
-            sp.csc(theta): (k**2 + 1) / (k**2 - 1),
-            sp.sin(theta): (k**2 - 1) / (k**2 + 1),
-            rho: C**2 * V_nu**2 / mu,
-        }
-    )
-    e = e.subs(V_r, V_nu * (k**2 - 1) / (4 * k)).subs(V_nu, Vp)
-    return e.replace(
-        lambda x: x.is_Pow and not x.exp.is_Integer,
-        lambda x: sp.Pow(sp.factor(sp.expand(x.base)), x.exp),
-    )
 
 
 def constant_angle_transfer(C, R, Psi, phi, thrust, gamma, dnu, *, V_e=2.0, samples=201, tol=1e-11):

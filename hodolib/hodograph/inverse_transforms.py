@@ -25,6 +25,7 @@ Units are any consistent set, ``mu`` 1 by default.
 
 import numpy as np
 
+from hodolib.hodograph.parameters import _out
 from hodolib.twobody.validation import complex_finite, nonzero, positive
 
 __all__ = [
@@ -33,10 +34,6 @@ __all__ = [
     "it2_acceleration_to_velocity",
     "it3_acceleration_to_position",
 ]
-
-
-def _out(x):
-    return x[()] if isinstance(x, np.ndarray) else x
 
 
 def _moment(w, tangent):

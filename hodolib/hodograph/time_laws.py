@@ -6,7 +6,9 @@ The elapsed time from periapsis in velocity-space (hodograph) parameters, Table 
   ``t = mu / (C (C**2 - R**2)) [2 C / sqrt(C**2 - R**2) arctan(sqrt((C - R)/(C + R))
   tan(phi/2)) - R sin(phi) / (C + R cos(phi))]``, continued analytically to the hyperbola
   (R > C, the arctangent of an imaginary argument becomes an artanh) and, in the limit
-  R = C, Barker's equation of the parabola;
+  R = C, Barker's equation of the parabola: the time since periapsis of any conic, which
+  :func:`hodolib.hodograph.loci.time_since_periapsis` computes (Kepler's, Barker's or the
+  hyperbolic equation) and :func:`elapsed_time_conic` takes in conic parameters;
 - in the eccentric anomaly, eq. (5-5): ``t = mu / (C**2 - R**2)**1.5 (E - (R/C) sin E)``,
   and for the hyperbola, with ``E = i H``, ``t = mu / (R**2 - C**2)**1.5 ((R/C) sinh H -
   H)``;
@@ -29,14 +31,12 @@ from typing import NamedTuple
 
 import numpy as np
 
-from hodolib.hodograph.loci import _open_orbit_range
-from hodolib.twobody.conics import true_to_eccentric
+from hodolib.hodograph.loci import _open_orbit_range, _out, time_since_periapsis
 from hodolib.twobody.validation import eccentricity, finite, in_range, positive
 
 __all__ = [
     "PseudoHodograph",
     "circle_involute",
-    "elapsed_time",
     "elapsed_time_conic",
     "elapsed_time_eccentric",
     "involute_pedal_spiral",
@@ -45,11 +45,6 @@ __all__ = [
     "pseudo_hodograph",
     "time_locus_transform",
 ]
-
-
-def _out(x):
-    x = np.asarray(x)
-    return x[()] if x.ndim == 0 else x
 
 
 def _parameters(C, R, mu):
@@ -133,95 +128,13 @@ def polar_slope(C, R, phi, mu=1.0):
     return _out(mu / (C * (C + R * np.cos(phi)) ** 2))
 
 
-def elapsed_time(C, R, phi, mu=1.0):
-    """Time from periapsis to the true anomaly phi, Altman's eq. (5-3), for any conic.
-
-    Ellipse (R < C): ``mu / (C (C**2 - R**2)) [2 C E / (2 sqrt(C**2 - R**2)) -
-    R sin phi / (C + R cos phi)]`` with ``E = 2 arctan(sqrt((C - R)/(C + R)) tan(phi/2))``
-    unwrapped (the arctangent of 5-3 taken on the revolution of phi). Hyperbola (R > C):
-    the analytic continuation, ``mu / (C (R**2 - C**2)) [R sin phi / (C + R cos phi) -
-    2 C / sqrt(R**2 - C**2) artanh(sqrt((R - C)/(R + C)) tan(phi/2))]``. Parabola
-    (R = C, the limit of both): Barker's ``mu / (2 C**3) (D + D**3 / 3)``, ``D = tan(phi/2)``.
-
-    Parameters
-    ----------
-    C, R : array_like
-        Hodograph parameters, C > 0, R >= 0.
-    phi : array_like
-        True anomaly, unwrapped for an ellipse, inside the asymptotes otherwise.
-    mu : array_like, optional
-        Gravitational parameter, > 0.
-
-    Returns
-    -------
-    ndarray
-        t - T (negative before periapsis).
-
-    Raises
-    ------
-    ValueError
-        A bad C, R or mu, or an open orbit's phi at or beyond its asymptotes.
-
-    Examples
-    --------
-    O1 reaches apoapsis after half its period; the unit circle has t = phi:
-
-    >>> round(float(elapsed_time(1.0, 0.5, np.pi)), 10)
-    4.8367983046
-    >>> float(elapsed_time(1.0, 0.0, 2.0))
-    2.0
-    >>> round(float(elapsed_time(1.0, 1.0, np.pi / 2)), 12)
-    0.666666666667
-    >>> elapsed_time(1.0, 1.5, 2.5)
-    Traceback (most recent call last):
-    ...
-    ValueError: phi must lie in (-2.30052, 2.30052) for the hyperbola R/C = 1.5; got 2.5
-    """
-    C, R, mu = _parameters(C, R, mu)
-    phi = finite("phi", phi)
-    if np.ndim(C) == np.ndim(R) == np.ndim(mu) == 0:
-        # one orbit, many points: no masks
-        return _out(_elapsed_one(float(C), float(R), phi, float(mu)))
-    C, R, phi, mu = np.broadcast_arrays(C, R, phi, mu)
-    _open_orbit_range(R / C, phi)
-    out = np.empty(phi.shape)
-    ell, par, hyp = R < C, R == C, R > C
-    c, r, f, m = C[ell], R[ell], phi[ell], mu[ell]
-    d = (c - r) * (c + r)
-    E = true_to_eccentric(f, r / c)
-    out[ell] = m / (c * d) * (c * E / np.sqrt(d) - r * np.sin(f) / (c + r * np.cos(f)))
-    c, f, m = C[par], phi[par], mu[par]
-    D = np.tan(0.5 * f)
-    out[par] = m / (2.0 * c**3) * (D + D**3 / 3.0)
-    c, r, f, m = C[hyp], R[hyp], phi[hyp], mu[hyp]
-    d = (r - c) * (r + c)
-    half = np.arctanh(np.sqrt((r - c) / (r + c)) * np.tan(0.5 * f))
-    out[hyp] = m / (c * d) * (r * np.sin(f) / (c + r * np.cos(f)) - 2.0 * c * half / np.sqrt(d))
-    return _out(out)
-
-
-def _elapsed_one(c, r, f, m):
-    """(5-3) for one orbit (scalar C, R, mu) over an array of true anomalies."""
-    if r < c:
-        d = (c - r) * (c + r)
-        E = true_to_eccentric(f, r / c)
-        return m / (c * d) * (c * E / np.sqrt(d) - r * np.sin(f) / (c + r * np.cos(f)))
-    _open_orbit_range(r / c, f)
-    if r == c:
-        D = np.tan(0.5 * f)
-        return m / (2.0 * c**3) * (D + D**3 / 3.0)
-    d = (r - c) * (r + c)
-    half = np.arctanh(np.sqrt((r - c) / (r + c)) * np.tan(0.5 * f))
-    return m / (c * d) * (r * np.sin(f) / (c + r * np.cos(f)) - 2.0 * c * half / np.sqrt(d))
-
-
 def elapsed_time_eccentric(C, R, anomaly, mu=1.0):
     """Time from periapsis in the eccentric anomaly, Altman's eq. (5-5), for any conic.
 
     Ellipse (R < C), ``anomaly = E``: ``mu / (C**2 - R**2)**1.5 (E - (R/C) sin E)``.
     Hyperbola (R > C), ``anomaly = H`` (the continuation E = i H):
     ``mu / (R**2 - C**2)**1.5 ((R/C) sinh H - H)``. The parabola has no finite eccentric
-    anomaly (use :func:`elapsed_time`).
+    anomaly (use :func:`hodolib.hodograph.loci.time_since_periapsis`).
 
     Parameters
     ----------
@@ -284,7 +197,7 @@ def elapsed_time_conic(a, e, phi, mu=1.0):
     e : array_like
         Eccentricity, [0, 1) with a > 0 or > 1 with a < 0.
     phi, mu
-        As for :func:`elapsed_time`.
+        As for :func:`hodolib.hodograph.loci.time_since_periapsis`.
 
     Returns
     -------
@@ -314,7 +227,7 @@ def elapsed_time_conic(a, e, phi, mu=1.0):
             f"got {float(np.broadcast_to(p, bad.shape)[bad].ravel()[0])!r}"
         )
     C = np.sqrt(mu / p)
-    return elapsed_time(C, e * C, phi, mu)
+    return time_since_periapsis(C, e * C, phi, mu)
 
 
 def circle_involute(C_B, phi_B):

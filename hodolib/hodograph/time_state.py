@@ -31,7 +31,7 @@ Canonical units (``mu = 1``) by default; angles in radians.
 
 import numpy as np
 
-from hodolib.hodograph.loci import time_since_periapsis
+from hodolib.hodograph.loci import _out, time_since_periapsis
 from hodolib.hodograph.parameters import hodograph_state, hodograph_to_conic
 from hodolib.hodograph.time_laws import polar_slope
 from hodolib.twobody.conics import mean_motion, mean_to_true
@@ -47,11 +47,6 @@ __all__ = [
     "perimetric_arc_length",
     "perimetric_time_curve",
 ]
-
-
-def _out(x):
-    x = np.asarray(x)
-    return x[()] if x.ndim == 0 else x
 
 
 def _transverse(C, R, phi):
@@ -213,7 +208,7 @@ def hodograph_from_time_locus(nu, t, mu=1.0):
     --------
     The reference ellipse turned by Psi = 0.7, sampled from an unknown epoch:
 
-    >>> from hodolib.hodograph.loci import time_since_periapsis
+    >>> from hodolib.hodograph.loci import _out, time_since_periapsis
     >>> phi = np.linspace(-1.0, 6.0, 400)
     >>> t = time_since_periapsis(1.0, 0.5, phi) + 3.0
     >>> [round(float(x), 6) for x in hodograph_from_time_locus(phi + 0.7, t)]

@@ -22,6 +22,7 @@ from hodolib.twobody.validation import finite, positive, vectors
 
 __all__ = [
     "arc_length",
+    "circle_points",
     "curvature",
     "frenet_frame",
     "involute",
@@ -125,6 +126,42 @@ def frenet_frame(d1):
     d1, speed = _speed("d1", d1)
     T = d1 / speed[..., None]
     return T, np.stack([-T[..., 1], T[..., 0]], axis=-1)
+
+
+def circle_points(centre, radius, n=361):
+    """Points of a circle, counter-clockwise from the +x side, the first repeated at the end.
+
+    Parameters
+    ----------
+    centre : array_like, shape (2,)
+    radius : float
+        > 0.
+    n : int
+        Number of points, >= 3 (the last is the first again, so that a plot closes).
+
+    Returns
+    -------
+    ndarray, shape (n, 2)
+
+    Examples
+    --------
+    >>> circle_points([1.0, 0.0], 2.0, n=5).round(12) + 0.0
+    array([[ 3.,  0.],
+           [ 1.,  2.],
+           [-1.,  0.],
+           [ 1., -2.],
+           [ 3.,  0.]])
+    >>> circle_points([0.0, 0.0], -1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: radius must lie in (0, inf]; got -1.0
+    """
+    centre = vectors("centre", centre)
+    positive("radius", radius)
+    if int(n) != n or n < 3:
+        raise ValueError(f"n must be an integer >= 3; got {n!r}")
+    a = np.linspace(0.0, 2 * np.pi, int(n))
+    return centre + radius * np.stack([np.cos(a), np.sin(a)], -1)
 
 
 def osculating_circle(q, d1, d2):

@@ -1,15 +1,17 @@
-"""Crossings of plane polylines: where a sampled path meets itself.
+"""Plane polylines: where a sampled path meets itself, and the area a closed one bounds.
 
 A path sampled finely enough crosses itself where its polyline does. The test is
 geometric and shares nothing with the formulas that classify a path (a looped, cusped or
-wave-like trochoid, say), so it can decide between them.
+wave-like trochoid, say), so it can decide between them. The area of a sampled closed
+region (:func:`polygon_area`, the shoelace formula) is likewise a measurement that shares
+nothing with a closed-form area.
 """
 
 import numpy as np
 
-from hodolib.twobody.validation import vectors
+from hodolib.twobody.validation import finite, vectors
 
-__all__ = ["self_crossings"]
+__all__ = ["polygon_area", "self_crossings"]
 
 
 def _cross(a, b):
@@ -59,3 +61,33 @@ def self_crossings(path):
         u = _cross(start, d[:, None]) / denom
     hit = (s > 0) & (s < 1) & (u > 0) & (u < 1)
     return int(np.count_nonzero(np.triu(hit, k=2)))
+
+
+def polygon_area(points):
+    """The signed area of a closed polygon (the shoelace formula).
+
+    Parameters
+    ----------
+    points : array_like
+        Shape ``(..., n, 2)``, the vertices in order (the last joined to the first), n >= 3.
+
+    Returns
+    -------
+    ndarray or float
+        Positive for counterclockwise vertices.
+
+    Examples
+    --------
+    >>> polygon_area([[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]])
+    2.0
+    >>> polygon_area([[0.0, 0.0], [1.0, 1.0]])
+    Traceback (most recent call last):
+    ...
+    ValueError: points must have shape (..., n, 2) with n >= 3; got (2, 2)
+    """
+    p = finite("points", points)
+    if p.ndim < 2 or p.shape[-1] != 2 or p.shape[-2] < 3:
+        raise ValueError(f"points must have shape (..., n, 2) with n >= 3; got {p.shape}")
+    x, y = p[..., 0], p[..., 1]
+    area = 0.5 * np.sum(x * np.roll(y, -1, axis=-1) - np.roll(x, -1, axis=-1) * y, axis=-1)
+    return float(area) if np.ndim(area) == 0 else area

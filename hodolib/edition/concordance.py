@@ -23,8 +23,12 @@ class NotationRow(NamedTuple):
     ----------
     quantity : str
         What it is, in words.
-    altman, culp, eades : str
-        The report's symbol (LaTeX, without dollars), or "" where it has none.
+    altman : str
+        Altman's symbol (LaTeX, without dollars), or "" where he has none.
+    culp : str
+        Culp's symbol, likewise.
+    eades : str
+        Eades's symbol, likewise.
     library : tuple of str
         Dotted names in :mod:`hodolib` (a module, a function, a class or a field of one).
     note : str

@@ -31,6 +31,7 @@ import re
 
 import numpy as np
 import sympy as sp
+import sympy.core.random
 from sympy.core.function import AppliedUndef
 
 from hodolib.edition import mutation
@@ -64,6 +65,14 @@ REFERENCE_KINDS = (
 #: The effects of an erratum. A result of the report changes, a symbol or sign slips
 #: without changing any result the report goes on to use, or a claim of the prose is false.
 EFFECTS = ("changed result", "notation slip", "false claim")
+
+
+# sympy draws at random in some algorithms (multivariate factoring picks its evaluation
+# points so): the results do not depend on the draws, but the time does, from a fraction of
+# a second to minutes. A chapter imports this module first; seeding sympy's generator here
+# makes each chapter's execution, and its time, the same in every process and on every
+# machine.
+sympy.core.random.seed(20261221)
 
 
 class VerificationError(AssertionError):

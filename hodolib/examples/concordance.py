@@ -45,7 +45,7 @@ __all__ = [
     "integrated_orbits",
 ]
 
-#: The case: the circle of radius 1 (mu = 1), the impulse point, the impulse magnitude
+#: The book's case, with the circle of radius 1 (mu = 1), the impulse point, the magnitude
 #: ``dv`` of the figures and of the precise checks, the unit impulse directions as
 #: (radial, along-track), the smaller magnitudes of the order tests, the samples per
 #: revolution and the integrator tolerance.

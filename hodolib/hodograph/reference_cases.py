@@ -276,9 +276,9 @@ def polar_kinematics(states, t, h1, h2, mu=1.0, thrust=None):
     }
 
 
-#: A powered arc through a periapsis, where the solved constraint (1-72B) is singular: the
-#: thrust of :data:`POWERED_ARC` from O1 at ``phi0``, for ``T`` time units, integrated at
-#: ``rtol = atol = tol``.
+#: A powered arc through a periapsis, where the solved constraint (1-72B) is singular
+#: (the thrust of :data:`POWERED_ARC` from O1 at ``phi0``, for ``T`` time units, integrated
+#: at ``rtol = atol = tol``).
 PERIAPSIS_ARC = dict(C=1.0, R=0.5, phi0=-1.5, T=4.0, tol=5e-14)
 
 
@@ -614,10 +614,11 @@ def measured_hodograph_rates(r0, v0, m0, program, times, h, mu=1.0, *, rtol=1e-1
     return out
 
 
-#: The extremal arcs of the checks of Section 2: the hodographic state ``(R, C, phi, nu,
-#: m)`` and the adjoints ``tau_1 ... tau_5`` at ``t = 0``, the mass flow ``epsilon`` (0 on a
-#: coast) and the exhaust speed ``V_e``. Three coasts (on O1, near-parabolic, hyperbolic)
-#: and two burns along the primer vector (on O1, and on an orbit of e = 0.3).
+#: The extremal arcs of the checks of Section 2, each with the hodographic state ``(R, C,
+#: phi, nu, m)`` and the adjoints ``tau_1 ... tau_5`` at ``t = 0``, the mass flow
+#: ``epsilon`` (0 on a coast) and the exhaust speed ``V_e``. Three coasts (on O1,
+#: near-parabolic, hyperbolic) and two burns along the primer vector (on O1, and on an
+#: orbit of e = 0.3).
 EXTREMAL_ARCS = {
     "coast on O1": ((0.5, 1.0, 0.4, 0.9, 1.0), (0.3, -0.4, 0.2, 0.1, 0.8), 0.0, 1.0),
     "coast, near-parabolic": ((0.98, 1.0, -1.0, 0.0, 1.0), (0.1, 0.3, -0.2, 0.4, 0.5), 0.0, 1.0),

@@ -33,6 +33,10 @@ __all__ = ["HodographSymbols", "hodograph_symbols", "in_true_anomaly", "powered_
 #: The state variables of Table 1-4, in the order of the rates' dictionary.
 STATE_NAMES = ("R", "C", "Psi", "nu", "phi", "m")
 
+#: The seed of sympy's generator while the rates are factored (:func:`_factored`): the
+#: time their factoring takes depends on it, and this one takes about a second.
+FACTOR_SEED = 5
+
 
 class HodographSymbols(NamedTuple):
     """The sympy symbols of Altman's hodographic equations, named as in the report.
@@ -114,6 +118,25 @@ def hodograph_symbols():
     )
 
 
+def _factored(expr, seed=FACTOR_SEED):
+    """``sympy.factor`` with sympy's random generator fixed for the call.
+
+    Multivariate factoring (Wang's algorithm) draws its evaluation points from sympy's
+    generator, which a fresh process seeds from the operating system: the factors are
+    the same, but the time to find them is not (from one second to minutes for the rates
+    below). A fixed seed makes it the same in every process and every chapter; the
+    generator's state is restored afterwards.
+    """
+    from sympy.core import random as sympy_random
+
+    state = sympy_random.rng.getstate()
+    sympy_random.seed(seed)
+    try:
+        return sp.factor(expr)
+    finally:
+        sympy_random.rng.setstate(state)
+
+
 def _pythagorean(expr, phi):
     """``expr`` over a common denominator, reduced by ``sin(phi)**2 + cos(phi)**2 = 1``.
 
@@ -124,7 +147,7 @@ def _pythagorean(expr, phi):
     forms = []
     for var in (sn, cs):
         n, d = (sp.rem(sp.expand(x), unit, var) for x in (num, den))
-        forms.append(sp.factor(sp.cancel(n / d)))
+        forms.append(_factored(sp.cancel(n / d)))
     best = min(forms, key=sp.count_ops)
     return best.subs({sn: sp.sin(phi), cs: sp.cos(phi)})
 

@@ -274,16 +274,21 @@ def acceleration_hodograph_derivatives(C, R, phi, Psi=0.0, mu=1.0):
     C, R, phi, v_nu = _hodograph_args(C, R, phi)
     mu = positive("mu", mu)
     Psi = finite("Psi", Psi)
-    C, R, phi, v_nu, Psi, mu = np.broadcast_arrays(C, R, phi, v_nu, Psi, mu)
     k = C**2 / mu
     s, c = np.sin(phi), np.cos(phi)
     rho = k * v_nu**2
     d_rho = -2 * k * R * v_nu * s
     dd_rho = 2 * k * R * (R * s**2 - v_nu * c)
-    a = phi + Psi + np.pi
-    u = np.stack([np.cos(a), np.sin(a)], axis=-1)
-    n = np.stack([-np.sin(a), np.cos(a)], axis=-1)
-    q = rho[..., None] * u
-    dq = d_rho[..., None] * u + rho[..., None] * n
-    ddq = (dd_rho - rho)[..., None] * u + 2 * d_rho[..., None] * n
+    # the polar direction u = (cos a, sin a), a = phi + Psi + pi, from the sine and cosine
+    # of phi already at hand (addition formulas), and its normal n = (-sin a, cos a)
+    cos_Psi, sin_Psi = np.cos(Psi), np.sin(Psi)
+    ua = -(c * cos_Psi - s * sin_Psi)
+    ub = -(s * cos_Psi + c * sin_Psi)
+    shape = np.broadcast_shapes(np.shape(rho), np.shape(ua), np.shape(mu)) + (2,)
+    q, dq, ddq = (np.empty(shape) for _ in range(3))
+    q[..., 0], q[..., 1] = rho * ua, rho * ub
+    dq[..., 0], dq[..., 1] = d_rho * ua - rho * ub, d_rho * ub + rho * ua
+    tangential = dd_rho - rho
+    ddq[..., 0] = tangential * ua - 2 * d_rho * ub
+    ddq[..., 1] = tangential * ub + 2 * d_rho * ua
     return q, dq, ddq
